@@ -1,0 +1,48 @@
+// npm test: dependencies, Chromium, build, then unit tests and browser (render + e2e) tests.
+// Stops at the first failing step and exits with its code.
+
+import { existsSync } from 'node:fs';
+import path from 'node:path';
+import { build, ensureChromium, ensureDeps, repoRoot, run, StepError } from './lib/setup.mjs';
+
+const BROWSER_CONFIG = 'vitest.browser.config.ts';
+
+/** @type {string[]} */
+const done = [];
+
+/** @param {string} name @param {() => Promise<void>} fn */
+async function step(name, fn) {
+  const t0 = Date.now();
+  try {
+    await fn();
+  } catch (err) {
+    const code = err instanceof StepError ? err.exitCode : 1;
+    console.error(`[worldframe] ${name}: ${err instanceof Error ? err.message : err}`);
+    summary(`FAILED at ${name} (exit ${code})`);
+    process.exit(code || 1);
+  }
+  done.push(`${name} ${((Date.now() - t0) / 1000).toFixed(1)}s`);
+}
+
+/** @param {string} verdict */
+function summary(verdict) {
+  console.log(`\nWorldframe tests: ${verdict}${done.length ? ` [${done.join(', ')}]` : ''}`);
+}
+
+/** @param {string[]} args */
+async function vitest(args) {
+  const code = await run('npx', ['vitest', 'run', ...args], {});
+  if (code !== 0) throw new StepError(`vitest ${args.join(' ') || '(unit)'} failed (exit ${code})`, code);
+}
+
+await step('deps', ensureDeps);
+await step('chromium', ensureChromium);
+await step('build', build);
+await step('unit', () => vitest([]));
+if (existsSync(path.join(repoRoot, BROWSER_CONFIG))) {
+  await step('browser', () => vitest(['-c', BROWSER_CONFIG]));
+} else {
+  console.log(`[worldframe] note: ${BROWSER_CONFIG} not found, skipping render and e2e tests`);
+  done.push('browser skipped');
+}
+summary('all passed');

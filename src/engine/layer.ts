@@ -1,0 +1,30 @@
+import type { TgpuRoot } from 'typegpu';
+import type { PassHook, PassName } from './frame/frame-graph';
+import type { ResourceRegistry } from './gpu/resources';
+
+/** What a layer gets when it is attached to a renderer (again after every device loss). */
+export interface LayerContext {
+  readonly root: TgpuRoot;
+  readonly device: GPUDevice;
+  /** Owns this layer's GPU objects for this device: released on detach and on device loss. */
+  readonly resources: ResourceRegistry;
+  readonly outputFormat: GPUTextureFormat;
+  /** Adds a hook to a named pass; removed automatically when the layer detaches. */
+  hook<P extends PassName>(pass: P, fn: PassHook<P>, order?: number): void;
+  /** Asks for a new frame (coalesced; an idle view draws nothing). */
+  requestRender(): void;
+  /** A visible, named status for bad input; the rest keeps rendering. */
+  reportError(message: string): void;
+}
+
+/**
+ * Something that draws. It keeps its CPU data itself and builds its GPU state in attach(),
+ * which runs again with a fresh context after a device loss, so a layer never has to know
+ * whether its device is new.
+ */
+export interface Layer {
+  readonly id: string;
+  attach(ctx: LayerContext): void;
+  /** Optional extra clean-up; GPU objects in ctx.resources and hooks are released for it. */
+  detach?(): void;
+}

@@ -1,0 +1,432 @@
+import tgpu, { type TgpuRoot } from 'typegpu';
+import {
+  cameraFromGlobeView, cameraFromLookAt, createCameraMatrices,
+  type CameraMatrices, type GlobeView, type LookAtView,
+} from '../core/camera';
+import { Emitter } from './events';
+import { FrameGraph, type PassName, type PassHook } from './frame/frame-graph';
+import { frameMatrixHelpers, type FrameInfo } from './frame/frame-info';
+import { CanvasOutput, TextureOutput, type Output } from './frame/output';
+import { createSceneTarget, releaseSceneTarget, scenePassDescriptor, type SceneTarget } from './frame/scene-target';
+import { acquireDevice, adapterLabel, adoptDevice, type AcquiredDevice } from './gpu/device';
+import { GpuTimer } from './gpu/gpu-timer';
+import { ReadbackBelt, type Pixels } from './gpu/readback';
+import { ResourceRegistry } from './gpu/resources';
+import { attachPointerControls } from './canvas/pointer-controls';
+import type { Layer, LayerContext } from './layer';
+import { PresentPass } from './present/present-pass';
+import { TONEMAPS, type Tonemap } from './present/tonemap';
+import { FrameStatsTracker, type FrameStats } from './frame/frame-stats';
+
+export type RenderTarget = HTMLCanvasElement | OffscreenCanvas | { width: number; height: number };
+export type CameraSpec = { globe: GlobeView } | { lookAt: LookAtView };
+
+export interface RendererOptions {
+  /** Share a device between renderers; otherwise each asks navigator.gpu for its own. */
+  device?: GPUDevice;
+  tonemap?: Tonemap;
+  exposure?: number;
+  /** Background colour in display sRGB (0..1); presented exactly, never tonemapped. */
+  background?: readonly [number, number, number];
+  /** Canvas pixels per CSS pixel (default: devicePixelRatio for a canvas, 1 headless). */
+  pixelRatio?: number;
+  camera?: CameraSpec;
+  /** Vertical field of view, degrees. */
+  fovY?: number;
+  /** Fixed near/far instead of the adaptive ones (tests, benchmarks). */
+  nearFar?: { near: number; far: number };
+  /** Pointer controls on a canvas (default true). */
+  controls?: boolean;
+}
+
+export interface RendererEvents extends Record<string, unknown> {
+  frame: FrameStats;
+  'camera-change': CameraSpec;
+  'device-lost': { reason: string; message: string };
+  'device-restored': { generation: number };
+  error: { source: string; message: string };
+  resize: { width: number; height: number };
+}
+
+const isCanvas = (t: RenderTarget): t is HTMLCanvasElement | OffscreenCanvas =>
+  typeof (t as HTMLCanvasElement).getContext === 'function';
+
+const srgbToLinear = (c: number) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+
+const schedule: (fn: () => void) => void =
+  typeof requestAnimationFrame === 'function' ? (fn) => requestAnimationFrame(() => fn()) : (fn) => setTimeout(fn, 0);
+
+interface Gpu {
+  acquired: AcquiredDevice;
+  root: TgpuRoot;
+  /** Engine-owned objects of this device generation. */
+  resources: ResourceRegistry;
+  present: PresentPass;
+  timer: GpuTimer | undefined;
+  readback: ReadbackBelt;
+  target: SceneTarget | undefined;
+}
+
+export class Renderer {
+  readonly events = new Emitter<RendererEvents>();
+  readonly #graph = new FrameGraph();
+  /** Listeners and other instance-lifetime resources (not tied to a device). */
+  readonly #instance = new ResourceRegistry();
+  readonly #layers = new Map<Layer, ResourceRegistry>();
+  readonly #output: Output;
+  readonly #camera: CameraMatrices = createCameraMatrices();
+  readonly #stats = new FrameStatsTracker();
+  readonly #startMs = performance.now();
+  #gpu: Gpu | undefined;
+  #cameraSpec: CameraSpec;
+  #tonemap: Tonemap;
+  #exposure: number;
+  #background: [number, number, number];
+  #presentDirty = true;
+  #scheduled = false;
+  #disposed = false;
+  #generation = 0;
+  #frameIndex = 0;
+  #pixelRatio: number;
+  readonly #fovY: number;
+  readonly #nearFar: { near: number; far: number } | undefined;
+
+  private constructor(target: RenderTarget, readonly options: RendererOptions) {
+    this.#output = isCanvas(target) ? new CanvasOutput(target) : new TextureOutput(target.width, target.height);
+    this.#cameraSpec = options.camera ?? { globe: { lat: 20, lng: 0, altitude: 0, range: 2.2e7, heading: 0, tilt: 0 } };
+    this.#tonemap = options.tonemap ?? 'aces';
+    this.#exposure = options.exposure ?? 1;
+    const bg = options.background ?? [0.02, 0.02, 0.03];
+    this.#background = [srgbToLinear(bg[0]), srgbToLinear(bg[1]), srgbToLinear(bg[2])];
+    this.#fovY = options.fovY ?? 45;
+    this.#nearFar = options.nearFar;
+    this.#pixelRatio = options.pixelRatio ?? (isCanvas(target) && typeof devicePixelRatio === 'number' ? devicePixelRatio : 1);
+  }
+
+  /** Creates a renderer over a canvas or a headless size; rejects with WebGPUUnavailableError. */
+  static async create(target: RenderTarget, options: RendererOptions = {}): Promise<Renderer> {
+    const r = new Renderer(target, options);
+    const acquired = options.device ? adoptDevice(options.device) : await acquireDevice();
+    r.#initGpu(acquired);
+    if (typeof HTMLCanvasElement !== 'undefined' && target instanceof HTMLCanvasElement) r.#attachCanvas(target);
+    r.requestRender();
+    return r;
+  }
+
+  // ---- state -------------------------------------------------------------------------------
+
+  get device(): GPUDevice | undefined {
+    return this.#gpu?.acquired.device;
+  }
+  get adapterLabel(): string {
+    return this.#gpu ? adapterLabel(this.#gpu.acquired.adapter) : 'no device';
+  }
+  get hasGpuTiming(): boolean {
+    return !!this.#gpu?.timer;
+  }
+  get generation(): number {
+    return this.#generation;
+  }
+  get stats(): FrameStats {
+    return this.#stats.snapshot();
+  }
+  get camera(): CameraSpec {
+    return this.#cameraSpec;
+  }
+  get cameraMatrices(): Readonly<CameraMatrices> {
+    return this.#camera;
+  }
+  get size(): { width: number; height: number } {
+    return { width: this.#output.width, height: this.#output.height };
+  }
+  get tonemap(): Tonemap {
+    return this.#tonemap;
+  }
+  get exposure(): number {
+    return this.#exposure;
+  }
+  get disposed(): boolean {
+    return this.#disposed;
+  }
+
+  setCamera(spec: CameraSpec): void {
+    this.#cameraSpec = spec;
+    this.events.emit('camera-change', spec);
+    this.requestRender();
+  }
+
+  setTonemap(t: Tonemap): void {
+    if (!TONEMAPS.includes(t)) throw new Error(`unknown tonemap '${t}' (one of ${TONEMAPS.join(', ')})`);
+    this.#tonemap = t;
+    this.#presentDirty = true;
+    this.requestRender();
+  }
+
+  setExposure(e: number): void {
+    this.#exposure = e;
+    this.#presentDirty = true;
+    this.requestRender();
+  }
+
+  /** Resizes in CSS pixels (scaled by the pixel ratio) for a canvas, in pixels headless. */
+  resize(width: number, height: number, pixelRatio = this.#pixelRatio): void {
+    this.#pixelRatio = pixelRatio;
+    const w = Math.max(1, Math.round(width * (this.#output instanceof CanvasOutput ? pixelRatio : 1)));
+    const h = Math.max(1, Math.round(height * (this.#output instanceof CanvasOutput ? pixelRatio : 1)));
+    if (w === this.#output.width && h === this.#output.height) return;
+    this.#output.setSize(w, h);
+    this.events.emit('resize', { width: w, height: h });
+    this.requestRender();
+  }
+
+  // ---- layers --------------------------------------------------------------------------------
+
+  addLayer(layer: Layer): void {
+    if (this.#layers.has(layer)) return;
+    this.#layers.set(layer, new ResourceRegistry());
+    if (this.#gpu) this.#attachLayer(layer);
+    this.requestRender();
+  }
+
+  removeLayer(layer: Layer): void {
+    const reg = this.#layers.get(layer);
+    if (!reg) return;
+    this.#detachLayer(layer, reg);
+    this.#layers.delete(layer);
+    this.requestRender();
+  }
+
+  get layers(): Layer[] {
+    return [...this.#layers.keys()];
+  }
+
+  /** Engine-level hooks (the app's own overlays, tests); prefer layers for drawing data. */
+  hook<P extends PassName>(pass: P, owner: string, fn: PassHook<P>, order = 0): () => void {
+    return this.#graph.hook(pass, owner, fn, order);
+  }
+
+  // ---- frames --------------------------------------------------------------------------------
+
+  /** Asks for a frame; many requests before it is drawn make one frame. */
+  requestRender(): void {
+    if (this.#scheduled || this.#disposed) return;
+    this.#scheduled = true;
+    schedule(() => {
+      this.#scheduled = false;
+      this.#drawFrame();
+    });
+  }
+
+  /** Draws a frame now and waits until the GPU has finished it. */
+  async renderNow(): Promise<void> {
+    this.#drawFrame();
+    await this.#gpu?.acquired.device.queue.onSubmittedWorkDone();
+  }
+
+  /** Draws a frame and reads the presented image back as RGBA8. */
+  async readPixels(): Promise<Pixels> {
+    this.#drawFrame();
+    const gpu = this.#gpu;
+    const tex = this.#output.last();
+    if (!gpu || !tex) throw new Error('readPixels: no frame could be drawn (no device)');
+    return gpu.readback.readRgba8(tex);
+  }
+
+  /** Ground metres per CSS pixel at the looked-at point (for pan speed). */
+  metresPerPixel(): number {
+    const range = 'globe' in this.#cameraSpec ? this.#cameraSpec.globe.range : 100;
+    const cssHeight = this.#output.height / (this.#output instanceof CanvasOutput ? this.#pixelRatio : 1);
+    return (2 * range * Math.tan((this.#fovY * Math.PI) / 360)) / Math.max(cssHeight, 1);
+  }
+
+  #updateCamera(): void {
+    const { width, height } = this.#output;
+    if ('globe' in this.#cameraSpec) cameraFromGlobeView(this.#cameraSpec.globe, width, height, this.#fovY, this.#camera, this.#nearFar);
+    else cameraFromLookAt(this.#cameraSpec.lookAt, width, height, this.#fovY, this.#camera, this.#nearFar);
+  }
+
+  #drawFrame(): void {
+    const gpu = this.#gpu;
+    if (!gpu || this.#disposed) return;
+    const t0 = performance.now();
+    const device = gpu.acquired.device;
+    const { width, height } = this.#output;
+    if (!gpu.target || gpu.target.width !== width || gpu.target.height !== height) {
+      releaseSceneTarget(gpu.resources, gpu.target);
+      gpu.target = createSceneTarget(device, gpu.resources, width, height);
+    }
+    if (this.#presentDirty) {
+      gpu.present.setSettings({ exposure: this.#exposure, tonemap: this.#tonemap });
+      this.#presentDirty = false;
+    }
+    this.#updateCamera();
+    const frame: FrameInfo = {
+      index: this.#frameIndex++,
+      timeMs: t0 - this.#startMs,
+      camera: this.#camera,
+      target: gpu.target,
+      ...frameMatrixHelpers(this.#camera),
+    };
+    const onError = (owner: string, err: unknown) => this.#reportError(owner, err);
+    this.#graph.run('prepare', onError, frame);
+
+    const encoder = device.createCommandEncoder({ label: 'frame' });
+    if (gpu.timer) encoder.beginComputePass({ label: 'frame-start', timestampWrites: gpu.timer.beginWrites() }).end();
+    this.#graph.run('compute', onError, encoder, frame);
+    this.#graph.run('shadow', onError, encoder, frame);
+    const scene = encoder.beginRenderPass(scenePassDescriptor(gpu.target, this.#background));
+    this.#graph.run('scene', onError, scene, frame);
+    scene.end();
+    this.#graph.run('screen', onError, encoder, frame);
+    this.#graph.run('composite', onError, encoder, frame);
+    const present = encoder.beginRenderPass({
+      label: 'present',
+      colorAttachments: [{ view: this.#output.current().createView(), loadOp: 'clear', storeOp: 'store', clearValue: { r: 0, g: 0, b: 0, a: 1 } }],
+      ...(gpu.timer ? { timestampWrites: gpu.timer.endWrites() } : {}),
+    });
+    gpu.present.record(present, gpu.target.resolvedColor);
+    this.#graph.run('overlay', onError, present, frame);
+    present.end();
+    const readTimer = gpu.timer?.resolve(encoder);
+    device.queue.submit([encoder.finish()]);
+    const cpuMs = performance.now() - t0;
+    this.#stats.frameSubmitted(t0, cpuMs);
+    void device.queue.onSubmittedWorkDone().then(() => {
+      this.#stats.frameDone(performance.now() - t0);
+      if (!this.#disposed) this.events.emit('frame', this.#stats.snapshot());
+    }, () => undefined);
+    void readTimer?.().then((ms) => this.#stats.gpuTime(ms));
+  }
+
+  // ---- device --------------------------------------------------------------------------------
+
+  #initGpu(acquired: AcquiredDevice): void {
+    const device = acquired.device;
+    const resources = new ResourceRegistry();
+    const root = tgpu.initFromDevice({ device });
+    this.#output.attach(device, resources);
+    this.#gpu = {
+      acquired,
+      root,
+      resources,
+      present: new PresentPass(root, resources, this.#output.format),
+      timer: acquired.timestamps ? new GpuTimer(device, resources) : undefined,
+      readback: new ReadbackBelt(device, resources),
+      target: undefined,
+    };
+    this.#presentDirty = true;
+    device.onuncapturederror = (e) => this.#reportError('webgpu', (e as GPUUncapturedErrorEvent).error.message);
+    const generation = this.#generation;
+    void device.lost.then((info) => {
+      if (this.#disposed || generation !== this.#generation) return;
+      this.events.emit('device-lost', { reason: info.reason ?? 'unknown', message: info.message });
+      void this.#recover();
+    });
+    for (const layer of this.#layers.keys()) this.#attachLayer(layer);
+  }
+
+  async #recover(): Promise<void> {
+    this.#teardownGpu();
+    this.#generation++;
+    try {
+      const acquired = await acquireDevice();
+      if (this.#disposed) {
+        acquired.device.destroy();
+        return;
+      }
+      this.#initGpu(acquired);
+      this.events.emit('device-restored', { generation: this.#generation });
+      this.requestRender();
+    } catch (err) {
+      this.#reportError('device', `could not get a new GPU device after a loss: ${(err as Error).message}`);
+    }
+  }
+
+  #teardownGpu(): void {
+    for (const [layer, reg] of this.#layers) this.#detachLayer(layer, reg);
+    const gpu = this.#gpu;
+    this.#gpu = undefined;
+    if (!gpu) return;
+    gpu.resources.releaseAll();
+    gpu.root.destroy();
+  }
+
+  /** Forces a device loss as a real one would happen (tests, the viewer's debug panel). */
+  forceDeviceLoss(): void {
+    this.#gpu?.acquired.device.destroy();
+  }
+
+  #attachLayer(layer: Layer): void {
+    const gpu = this.#gpu;
+    const reg = this.#layers.get(layer);
+    if (!gpu || !reg) return;
+    const ctx: LayerContext = {
+      root: gpu.root,
+      device: gpu.acquired.device,
+      resources: reg,
+      outputFormat: this.#output.format,
+      hook: (pass, fn, order) => void this.#graph.hook(pass, layer.id, fn, order),
+      requestRender: () => this.requestRender(),
+      reportError: (message) => this.#reportError(layer.id, message),
+    };
+    try {
+      layer.attach(ctx);
+    } catch (err) {
+      this.#reportError(layer.id, err);
+      this.#detachLayer(layer, reg);
+    }
+  }
+
+  #detachLayer(layer: Layer, reg: ResourceRegistry): void {
+    this.#graph.removeOwner(layer.id);
+    try {
+      layer.detach?.();
+    } catch (err) {
+      this.#reportError(layer.id, err);
+    }
+    reg.releaseAll();
+  }
+
+  #reportError(source: string, err: unknown): void {
+    const message = err instanceof Error ? err.message : String(err);
+    this.events.emit('error', { source, message });
+  }
+
+  // ---- canvas --------------------------------------------------------------------------------
+
+  #attachCanvas(canvas: HTMLCanvasElement): void {
+    const fit = () => {
+      const rect = canvas.getBoundingClientRect();
+      if (rect.width > 0 && rect.height > 0) this.resize(rect.width, rect.height, this.options.pixelRatio ?? devicePixelRatio);
+    };
+    if (typeof ResizeObserver !== 'undefined') {
+      const ro = new ResizeObserver(fit);
+      ro.observe(canvas);
+      this.#instance.track({ destroy: () => ro.disconnect() }, 'listener');
+    }
+    fit();
+    if (this.options.controls !== false) {
+      attachPointerControls(canvas, this.#instance, {
+        getGlobeView: () => ('globe' in this.#cameraSpec ? this.#cameraSpec.globe : undefined),
+        setGlobeView: (v) => this.setCamera({ globe: v }),
+        metresPerPixel: () => this.metresPerPixel(),
+      });
+    }
+  }
+
+  /** Releases every GPU resource and listener of this renderer. Safe to call twice. */
+  dispose(): void {
+    if (this.#disposed) return;
+    this.#disposed = true;
+    const gpu = this.#gpu;
+    this.#teardownGpu();
+    this.#layers.clear();
+    this.#graph.clear();
+    this.#instance.releaseAll();
+    if (this.#output instanceof CanvasOutput) this.#output.unconfigure();
+    if (gpu && !this.options.device) gpu.acquired.device.destroy();
+    this.events.clear();
+  }
+}
+
+export const create = Renderer.create;
