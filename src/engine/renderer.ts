@@ -130,6 +130,13 @@ export class Renderer {
   get stats(): FrameStats {
     return this.#stats.snapshot();
   }
+  get lastFrame(): { cpuMs: number } {
+    return { cpuMs: this.#stats.lastCpuMs };
+  }
+  /** GPU times (ms) of up to the last `n` frames that had timestamps. */
+  recentGpuMs(n: number): number[] {
+    return this.#stats.recentGpu(n);
+  }
   get camera(): CameraSpec {
     return this.#cameraSpec;
   }

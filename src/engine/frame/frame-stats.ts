@@ -27,6 +27,9 @@ export class FrameStatsTracker {
   #cpu: number[] = [];
   #gpu: number[] = [];
   #starts: number[] = [];
+  /** Longer history of GPU times for benchmarks. */
+  #gpuHistory: number[] = [];
+  lastCpuMs = 0;
 
   #push(list: number[], v: number): void {
     list.push(v);
@@ -36,6 +39,7 @@ export class FrameStatsTracker {
   frameSubmitted(startMs: number, cpuMs: number): void {
     this.#frames++;
     this.#push(this.#cpu, cpuMs);
+    this.lastCpuMs = cpuMs;
     this.#push(this.#starts, startMs);
   }
 
@@ -44,7 +48,14 @@ export class FrameStatsTracker {
   }
 
   gpuTime(ms: number | null): void {
-    if (ms !== null) this.#push(this.#gpu, ms);
+    if (ms === null) return;
+    this.#push(this.#gpu, ms);
+    this.#gpuHistory.push(ms);
+    if (this.#gpuHistory.length > 1000) this.#gpuHistory.shift();
+  }
+
+  recentGpu(n: number): number[] {
+    return this.#gpuHistory.slice(-n);
   }
 
   snapshot(now = performance.now()): FrameStats {

@@ -1,0 +1,142 @@
+import { liveResourceCounts } from '../engine/gpu/resources';
+import { Renderer, type RendererOptions } from '../engine/renderer';
+import type { Tonemap } from '../engine/present/tonemap';
+import { runBenchmark, type BenchResult } from '../scenes/bench-runner';
+import { createSceneRenderer } from '../scenes/mount';
+import type { SceneParams } from '../scenes/scene-types';
+
+// The render harness page: what the render CLI, the render tests and the browser benchmarks
+// call through Playwright. Every entry point uses the public engine API only.
+
+export interface HarnessRenderRequest {
+  scene: string;
+  params?: SceneParams;
+  width: number;
+  height: number;
+  tonemap?: Tonemap;
+  exposure?: number;
+}
+
+export interface HarnessImage {
+  width: number;
+  height: number;
+  /** RGBA8 rows, base64. */
+  rgba: string;
+}
+
+function toBase64(bytes: Uint8Array): string {
+  let s = '';
+  const chunk = 0x8000;
+  for (let i = 0; i < bytes.length; i += chunk) s += String.fromCharCode(...bytes.subarray(i, i + chunk));
+  return btoa(s);
+}
+
+function overrides(req: HarnessRenderRequest): Partial<RendererOptions> {
+  return { ...(req.tonemap ? { tonemap: req.tonemap } : {}), ...(req.exposure !== undefined ? { exposure: req.exposure } : {}) };
+}
+
+async function collectErrors(r: Renderer): Promise<string[]> {
+  const errors: string[] = [];
+  r.events.on('error', (e) => errors.push(`${e.source}: ${e.message}`));
+  return errors;
+}
+
+async function render(req: HarnessRenderRequest): Promise<HarnessImage & { errors: string[] }> {
+  const r = await createSceneRenderer({ width: req.width, height: req.height }, req.scene, req.params, overrides(req));
+  const errors = await collectErrors(r);
+  try {
+    const px = await r.readPixels();
+    return { width: px.width, height: px.height, rgba: toBase64(px.data), errors };
+  } finally {
+    r.dispose();
+  }
+}
+
+/** Creates and disposes `count` renderers (canvases and headless, own and shared devices). */
+async function lifecycle(count: number) {
+  const baseline = liveResourceCounts();
+  const shared = await Renderer.create({ width: 8, height: 8 });
+  const sharedDevice = shared.device!;
+  const afterShared = liveResourceCounts();
+  const renderers: Renderer[] = [];
+  const canvases: HTMLCanvasElement[] = [];
+  for (let i = 0; i < count; i++) {
+    let target: HTMLCanvasElement | { width: number; height: number } = { width: 64, height: 48 };
+    if (i % 2 === 0) {
+      const c = document.createElement('canvas');
+      c.style.width = '64px';
+      c.style.height = '48px';
+      document.body.append(c);
+      canvases.push(c);
+      target = c;
+    }
+    const r = await createSceneRenderer(target, i % 3 === 0 ? 'street' : 'globe', {}, i % 4 === 1 ? { device: sharedDevice } : {});
+    await r.renderNow();
+    renderers.push(r);
+  }
+  const peak = liveResourceCounts();
+  for (const r of renderers) r.dispose();
+  for (const c of canvases) c.remove();
+  const afterDispose = liveResourceCounts();
+  shared.dispose();
+  const end = liveResourceCounts();
+  return { baseline, afterShared, peak, afterDispose, end, sharedDeviceStillUsable: await deviceUsable(sharedDevice) };
+}
+
+async function deviceUsable(device: GPUDevice): Promise<boolean> {
+  // The shared renderer made its own device and destroyed it on dispose; a device a caller
+  // lends is never destroyed by a renderer. Report what the lent device's state is now.
+  try {
+    device.pushErrorScope('validation');
+    device.createBuffer({ size: 4, usage: GPUBufferUsage.COPY_DST }).destroy();
+    return (await device.popErrorScope()) === null;
+  } catch {
+    return false;
+  }
+}
+
+/** Renders, forces device.destroy(), waits for recovery, renders again. */
+async function deviceLoss(req: HarnessRenderRequest) {
+  const r = await createSceneRenderer({ width: req.width, height: req.height }, req.scene, req.params, overrides(req));
+  const events: string[] = [];
+  r.events.on('device-lost', (e) => events.push(`lost:${e.reason}`));
+  const restored = new Promise<void>((resolve) => r.events.on('device-restored', () => (events.push('restored'), resolve())));
+  try {
+    const before = await r.readPixels();
+    const generationBefore = r.generation;
+    r.forceDeviceLoss();
+    await Promise.race([restored, new Promise((_, rej) => setTimeout(() => rej(new Error('no device-restored within 20 s')), 20_000))]);
+    const after = await r.readPixels();
+    return {
+      events,
+      generationBefore,
+      generationAfter: r.generation,
+      before: { width: before.width, height: before.height, rgba: toBase64(before.data) },
+      after: { width: after.width, height: after.height, rgba: toBase64(after.data) },
+    };
+  } finally {
+    r.dispose();
+  }
+}
+
+async function bench(req: HarnessRenderRequest & { frames: number; warmup: number }): Promise<BenchResult> {
+  const r = await createSceneRenderer({ width: req.width, height: req.height }, req.scene, req.params, overrides(req));
+  try {
+    return await runBenchmark(r, { frames: req.frames, warmup: req.warmup });
+  } finally {
+    r.dispose();
+  }
+}
+
+async function webgpuInfo() {
+  const adapter = await navigator.gpu?.requestAdapter();
+  return { available: !!adapter, features: adapter ? [...adapter.features] : [], info: adapter?.info ? { ...summarize(adapter.info) } : null };
+}
+
+function summarize(i: GPUAdapterInfo) {
+  return { vendor: i.vendor, architecture: i.architecture, device: i.device, description: i.description };
+}
+
+const harness = { render, lifecycle, deviceLoss, bench, webgpuInfo, ready: true };
+export type Harness = typeof harness;
+(window as unknown as { __harness: Harness }).__harness = harness;

@@ -1,0 +1,81 @@
+import { Pane } from 'tweakpane';
+import { WebGPUUnavailableError } from '../engine/gpu/device';
+import type { Renderer } from '../engine/renderer';
+import { TONEMAPS, type Tonemap } from '../engine/present/tonemap';
+import { SCENES } from '../scenes/index';
+import { createSceneRenderer } from '../scenes/mount';
+import { formatStats } from './stats-text';
+import { showNoWebGPU } from './no-webgpu';
+
+// The viewer: a full-window canvas, a control panel and live stats, over the public API only.
+
+interface Probe {
+  ready: boolean;
+  framesDrawn: number;
+  stats: unknown;
+  renderer?: Renderer;
+}
+const probe: Probe = { ready: false, framesDrawn: 0, stats: null };
+(window as unknown as { __worldframe: Probe }).__worldframe = probe;
+
+const DEFAULT_SCENE = 'globe';
+const query = new URLSearchParams(location.search);
+const sceneName = query.get('scene') && SCENES[query.get('scene')!] ? query.get('scene')! : DEFAULT_SCENE;
+const statusEl = document.getElementById('status')!;
+const statsEl = document.getElementById('stats')!;
+const canvas = document.getElementById('view') as HTMLCanvasElement;
+
+function setStatus(text: string): void {
+  statusEl.textContent = text;
+}
+
+async function main(): Promise<void> {
+  if (!('gpu' in navigator)) {
+    showNoWebGPU('navigator.gpu is missing');
+    return;
+  }
+  let renderer: Renderer;
+  try {
+    renderer = await createSceneRenderer(canvas, sceneName, Object.fromEntries(query));
+  } catch (err) {
+    if (err instanceof WebGPUUnavailableError) showNoWebGPU(err.message.replace(/^WebGPU is not available: /, ''));
+    else setStatus(`Could not start: ${(err as Error).message}`);
+    return;
+  }
+  probe.renderer = renderer;
+  const errors: string[] = [];
+  renderer.events.on('error', (e) => {
+    errors.push(`${e.source}: ${e.message}`);
+    setStatus(errors.slice(-5).join('\n'));
+  });
+  renderer.events.on('device-lost', (e) => setStatus(`GPU device lost (${e.reason}); rebuilding…`));
+  renderer.events.on('device-restored', () => setStatus(''));
+  const showStats = () => {
+    const s = renderer.stats;
+    probe.framesDrawn = s.frames;
+    probe.stats = s;
+    statsEl.textContent = formatStats(s, renderer.adapterLabel, renderer.size);
+  };
+  renderer.events.on('frame', () => {
+    showStats();
+    probe.ready = true;
+  });
+  setInterval(showStats, 500);
+
+  const pane = new Pane({ container: document.getElementById('panel')!, title: 'Worldframe' });
+  const look = { scene: sceneName, tonemap: renderer.tonemap as Tonemap, exposure: renderer.exposure };
+  pane
+    .addBinding(look, 'scene', { options: Object.fromEntries(Object.keys(SCENES).map((k) => [k, k])) })
+    .on('change', (ev) => {
+      const q = new URLSearchParams({ scene: ev.value });
+      location.search = q.toString();
+    });
+  pane
+    .addBinding(look, 'tonemap', { options: Object.fromEntries(TONEMAPS.map((t) => [t, t])) })
+    .on('change', (ev) => renderer.setTonemap(ev.value));
+  pane.addBinding(look, 'exposure', { min: 0.05, max: 8, step: 0.01 }).on('change', (ev) => renderer.setExposure(ev.value));
+  const debug = pane.addFolder({ title: 'Debug', expanded: false });
+  debug.addButton({ title: 'Simulate GPU device loss' }).on('click', () => renderer.forceDeviceLoss());
+}
+
+void main();

@@ -1,0 +1,162 @@
+import tgpu from 'typegpu';
+import * as d from 'typegpu/data';
+import * as std from 'typegpu/std';
+import { frustumPlanes, sphereInFrustum } from '../../core/frustum';
+import type { FrameInfo } from '../../engine/frame/frame-info';
+import { REVERSED_Z_DEPTH, SCENE_SAMPLES, sceneColorTargets } from '../../engine/frame/scene-target';
+import type { Layer, LayerContext } from '../../engine/layer';
+import { TransformArray, TransformTable } from '../common/transform-table';
+import { ellipsoidPatches, PATCH_VERTEX_FLOATS, type EllipsoidPatch, type PatchOptions } from './ellipsoid-patches';
+
+// The bare WGS84 globe: a lit ellipsoid with a graticule every 15°. Until the tiles and the
+// sky arrive it is what proves the chain; later it is the ground beyond the loaded tiles.
+
+const GlobeLight = d.struct({
+  /** Unit direction to the sun, ECEF. */
+  sunDir: d.vec3f,
+  sunIntensity: d.f32,
+  ambient: d.f32,
+});
+
+const globeLayout = tgpu.bindGroupLayout({
+  xforms: { storage: TransformArray },
+  light: { uniform: GlobeLight },
+});
+
+const GlobeVertex = d.unstruct({ position: d.float32x3, normal: d.float32x3, latlng: d.float32x2 });
+const globeVertexLayout = tgpu.vertexLayout((n: number) => d.disarrayOf(GlobeVertex, n));
+
+const globeVertex = tgpu.vertexFn({
+  in: { position: d.vec3f, normal: d.vec3f, latlng: d.vec2f, iid: d.builtin.instanceIndex },
+  out: { pos: d.builtin.position, normal: d.vec3f, latlng: d.vec2f },
+})((i) => {
+  'use gpu';
+  return { pos: std.mul(globeLayout.$.xforms[i.iid], d.vec4f(i.position, 1)), normal: i.normal, latlng: i.latlng };
+});
+
+const globeFragment = tgpu.fragmentFn({
+  in: { normal: d.vec3f, latlng: d.vec2f },
+  out: { color: d.vec4f, mask: d.vec4f },
+})((i) => {
+  'use gpu';
+  const l = globeLayout.$.light;
+  const n = std.normalize(i.normal);
+  const ndl = std.dot(n, l.sunDir);
+  // A soft terminator rather than a hard Lambert edge.
+  const day = std.smoothstep(-0.08, 0.25, ndl) * std.max(ndl, 0.05);
+  // Graticule every 15°, about one pixel wide at any distance (derivatives), fading at the poles.
+  const cell = std.div(i.latlng, 15);
+  const dist = std.abs(std.sub(std.fract(std.add(cell, d.vec2f(0.5))), d.vec2f(0.5)));
+  const w = std.max(std.fwidth(cell), d.vec2f(1e-6));
+  const lineX = 1 - std.smoothstep(0.25, 1.0, dist.x / w.x);
+  const lineY = 1 - std.smoothstep(0.25, 1.0, dist.y / w.y);
+  const line = std.max(lineX, lineY);
+  const ocean = d.vec3f(0.012, 0.04, 0.1);
+  const albedo = std.mix(ocean, d.vec3f(0.2, 0.24, 0.28), line * 0.5);
+  const lit = std.mul(albedo, l.sunIntensity * day + l.ambient);
+  return { color: d.vec4f(lit, 1), mask: d.vec4f(1, 0, 0, 0) };
+});
+
+export interface GlobeOptions {
+  patches?: Partial<PatchOptions>;
+  /** Unit direction to the sun in ECEF (until the sun model drives it). */
+  sunDirection?: readonly [number, number, number];
+  sunIntensity?: number;
+  ambient?: number;
+}
+
+export class GlobeLayer implements Layer {
+  readonly id = 'globe';
+  readonly #patches: EllipsoidPatch[];
+  readonly #table: TransformTable;
+  readonly #planes = new Float64Array(24);
+  readonly #visible: number[] = [];
+  #sun: [number, number, number];
+  #gpu: { ctx: LayerContext; draw: (pass: GPURenderPassEncoder, visible: number[]) => void; xforms: GPUBuffer; writeLight: () => void } | undefined;
+  /** Patches drawn in the last frame (after frustum culling). */
+  drawn = 0;
+
+  constructor(readonly options: GlobeOptions = {}) {
+    this.#patches = ellipsoidPatches(options.patches);
+    this.#table = new TransformTable(this.#patches.length);
+    const s = options.sunDirection ?? [0.62, -0.35, 0.7];
+    const l = Math.hypot(...s);
+    this.#sun = [s[0] / l, s[1] / l, s[2] / l];
+  }
+
+  get patchCount(): number {
+    return this.#patches.length;
+  }
+
+  setSunDirection(dir: readonly [number, number, number]): void {
+    const l = Math.hypot(...dir);
+    this.#sun = [dir[0] / l, dir[1] / l, dir[2] / l];
+    this.#gpu?.writeLight();
+    this.#gpu?.ctx.requestRender();
+  }
+
+  attach(ctx: LayerContext): void {
+    const { device, root, resources } = ctx;
+    const verticesPerPatch = this.#patches[0].vertices.length / PATCH_VERTEX_FLOATS;
+    const indicesPerPatch = this.#patches[0].indices.length;
+    const vdata = new Float32Array(this.#patches.length * this.#patches[0].vertices.length);
+    this.#patches.forEach((p, i) => vdata.set(p.vertices, i * p.vertices.length));
+    const vertices = resources.buffer(device, { label: 'globe-vertices', size: vdata.byteLength, usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
+    device.queue.writeBuffer(vertices, 0, vdata);
+    // Every patch has the same topology: one index list, offset per patch by baseVertex.
+    const idata = this.#patches[0].indices;
+    const indices = resources.buffer(device, { label: 'globe-indices', size: Math.ceil(idata.byteLength / 4) * 4, usage: GPUBufferUsage.INDEX | GPUBufferUsage.COPY_DST });
+    device.queue.writeBuffer(indices, 0, idata.buffer, idata.byteOffset, Math.ceil(idata.byteLength / 4) * 4);
+    const xforms = resources.buffer(device, { label: 'globe-xforms', size: this.#patches.length * 64, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+    const light = resources.track(root.createBuffer(GlobeLight).$usage('uniform'), 'buffer');
+    const writeLight = () =>
+      light.write({ sunDir: d.vec3f(...this.#sun), sunIntensity: this.options.sunIntensity ?? 3, ambient: this.options.ambient ?? 0.04 });
+    writeLight();
+    const pipeline = root.createRenderPipeline({
+      attribs: globeVertexLayout.attrib,
+      vertex: globeVertex,
+      fragment: globeFragment,
+      targets: sceneColorTargets({ writesMask: true }),
+      depthStencil: REVERSED_Z_DEPTH,
+      multisample: { count: SCENE_SAMPLES },
+      primitive: { topology: 'triangle-list', cullMode: 'back', frontFace: 'ccw' },
+    });
+    const bindGroup = root.createBindGroup(globeLayout, { xforms, light });
+    this.#gpu = {
+      ctx,
+      xforms,
+      writeLight,
+      draw: (pass, visible) => {
+        const p = pipeline.with(pass).with(globeVertexLayout, vertices).with(bindGroup).withIndexBuffer(indices, 'uint16');
+        for (const i of visible) p.drawIndexed(indicesPerPatch, 1, 0, i * verticesPerPatch, i);
+      },
+    };
+    ctx.hook('scene', (pass, frame) => this.#record(pass, frame));
+  }
+
+  detach(): void {
+    this.#gpu = undefined;
+  }
+
+  #record(pass: GPURenderPassEncoder, frame: FrameInfo): void {
+    const g = this.#gpu;
+    if (!g) return;
+    frustumPlanes(frame.camera.viewProj, this.#planes);
+    const eye = frame.camera.eye;
+    const eyeR = Math.hypot(eye[0], eye[1], eye[2]);
+    this.#visible.length = 0;
+    for (let i = 0; i < this.#patches.length; i++) {
+      const p = this.#patches[i];
+      const c = p.centre;
+      if (sphereInFrustum(this.#planes, c[0], c[1], c[2], p.radius) === 'outside') continue;
+      // Back-side cull: a patch whose whole bounding sphere lies behind the horizon plane.
+      const dot = (c[0] * eye[0] + c[1] * eye[1] + c[2] * eye[2]) / eyeR;
+      if (dot + p.radius < 0 && eyeR > 7e6) continue;
+      frame.clipFromCentre(c, this.#table.scratch, i * 16);
+      this.#visible.push(i);
+    }
+    this.drawn = this.#visible.length;
+    this.#table.upload(g.ctx.device, g.xforms, this.#patches.length);
+    g.draw(pass, this.#visible);
+  }
+}
