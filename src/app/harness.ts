@@ -57,6 +57,7 @@ async function lifecycle(count: number) {
   const baseline = liveResourceCounts();
   const shared = await Renderer.create({ width: 8, height: 8 });
   const sharedDevice = shared.device!;
+  await shared.renderNow();
   const afterShared = liveResourceCounts();
   const renderers: Renderer[] = [];
   const canvases: HTMLCanvasElement[] = [];
@@ -78,14 +79,14 @@ async function lifecycle(count: number) {
   for (const r of renderers) r.dispose();
   for (const c of canvases) c.remove();
   const afterDispose = liveResourceCounts();
+  // Renderers given a device never destroy it: the lender's device still works.
+  const sharedDeviceStillUsable = await deviceUsable(sharedDevice);
   shared.dispose();
   const end = liveResourceCounts();
-  return { baseline, afterShared, peak, afterDispose, end, sharedDeviceStillUsable: await deviceUsable(sharedDevice) };
+  return { baseline, afterShared, peak, afterDispose, end, sharedDeviceStillUsable };
 }
 
 async function deviceUsable(device: GPUDevice): Promise<boolean> {
-  // The shared renderer made its own device and destroyed it on dispose; a device a caller
-  // lends is never destroyed by a renderer. Report what the lent device's state is now.
   try {
     device.pushErrorScope('validation');
     device.createBuffer({ size: 4, usage: GPUBufferUsage.COPY_DST }).destroy();

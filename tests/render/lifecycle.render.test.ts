@@ -1,0 +1,36 @@
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { ensureBuilt } from '../../src/cli/ensure-build';
+import { imageToPng, openHarness, type HarnessSession } from '../../src/cli/harness-driver';
+import { compareWithGolden } from '../support/golden';
+
+let harness: HarnessSession;
+beforeAll(async () => {
+  harness = await openHarness({ dist: ensureBuilt() });
+});
+afterAll(async () => {
+  await harness?.close();
+});
+
+describe('lifecycle', () => {
+  test('creating and disposing 20 renderers leaves the live counts at their baseline', async () => {
+    const r = await harness.call('lifecycle', 20);
+    // Sanity: the renderers really held resources and listeners while alive.
+    expect(r.peak.buffer).toBeGreaterThan(r.afterShared.buffer + 20);
+    expect(r.peak.texture).toBeGreaterThan(r.afterShared.texture + 20);
+    expect(r.peak.listener).toBeGreaterThan(r.afterShared.listener);
+    expect(r.afterDispose).toEqual(r.afterShared);
+    expect(r.end).toEqual(r.baseline);
+    expect(r.sharedDeviceStillUsable, 'a renderer destroyed a device it was lent').toBe(true);
+  });
+
+  test('after a forced device.destroy() the view recovers and matches its golden', async () => {
+    const r = await harness.call('deviceLoss', { scene: 'globe', width: 256, height: 160 });
+    expect(r.events[0]).toMatch(/^lost:/);
+    expect(r.events).toContain('restored');
+    expect(r.generationAfter).toBe(r.generationBefore + 1);
+    const before = compareWithGolden('globe', imageToPng(r.before));
+    expect(before.ok, before.message).toBe(true);
+    const after = compareWithGolden('globe', imageToPng(r.after));
+    expect(after.ok, `after recovery: ${after.message}`).toBe(true);
+  });
+});
