@@ -2,6 +2,7 @@ import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { ensureBuilt } from '../../src/cli/ensure-build';
 import { imageToPng, openHarness, type HarnessSession } from '../../src/cli/harness-driver';
 import { TONEMAPS } from '../../src/engine/present/tonemap';
+import type { HarnessRenderRequest } from '../../src/app/harness';
 import { compareWithGolden } from '../support/golden';
 
 // Named scenes rendered at small sizes in headless Chromium (WebGPU on SwiftShader) and
@@ -18,8 +19,8 @@ afterAll(async () => {
   await harness?.close();
 });
 
-async function expectGolden(name: string, req: Parameters<HarnessSession['call']>[1] & object) {
-  const img = await harness.call('render', req as never);
+async function expectGolden(name: string, req: HarnessRenderRequest) {
+  const img = await harness.call('render', req);
   expect(img.errors, 'the renderer reported errors').toEqual([]);
   const result = compareWithGolden(name, imageToPng(img));
   expect(result.ok, result.message).toBe(true);

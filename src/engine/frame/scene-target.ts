@@ -29,8 +29,11 @@ export function createSceneTarget(device: GPUDevice, reg: ResourceRegistry, widt
   const size = { width, height };
   const attach = GPUTextureUsage.RENDER_ATTACHMENT;
   const sampled = GPUTextureUsage.TEXTURE_BINDING;
+  // MSAA attachments are render-only: wgpu on lavapipe silently skipped the resolve of a
+  // multisampled texture that also had TEXTURE_BINDING. Passes that need depth later read a
+  // resolved copy instead.
   const msaa = (label: string, format: GPUTextureFormat) =>
-    reg.texture(device, { label, size, format, sampleCount: SCENE_SAMPLES, usage: attach | sampled });
+    reg.texture(device, { label, size, format, sampleCount: SCENE_SAMPLES, usage: attach });
   const single = (label: string, format: GPUTextureFormat) =>
     reg.texture(device, { label, size, format, usage: attach | sampled | GPUTextureUsage.COPY_SRC });
   return {

@@ -36,7 +36,7 @@ const fullScreenVertex = tgpu.vertexFn({
 })((input) => {
   'use gpu';
   const x = d.f32(d.i32(input.vid & 1) * 4 - 1);
-  const y = d.f32(d.i32(input.vid >> 1) * 4 - 1);
+  const y = d.f32(d.i32(input.vid >>> 1) * 4 - 1);
   return { pos: d.vec4f(x, y, 0, 1) };
 });
 

@@ -1,0 +1,78 @@
+import { readFileSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { parseArgs } from 'node:util';
+import { appendRun, type BenchRun } from './bench-report';
+import { scenariosByName } from './bench-scenarios';
+import { ensureBuilt } from './ensure-build';
+import { openHarness } from './harness-driver';
+import { findRepoRoot } from './serve-options';
+
+// npm run bench [-- --frames 30 --warmup 3 --scenario globe --no-write]
+// Runs the benchmark scenarios in headless Chromium and records medians in BENCHMARKS.md.
+// `--from-json FILE` records a Deno run from a GPU machine instead (see BENCHMARKS.md).
+
+export const BENCH_INTRO = `# Benchmarks
+
+Medians over repeated frames; each frame is drawn and awaited to GPU completion. "CPU encode"
+is the time to prepare, encode and submit a frame; "GPU" comes from timestamp queries (n/a
+where the adapter has none). These machines are shared and noisy: compare numbers only
+within one run and one adapter. A benchmark is never a pass/fail test.
+
+- In Chromium (WebGPU on SwiftShader here): \`npm run bench\`.
+- On a GPU machine, in Deno (WebGPU on wgpu): \`bash ../shared/gpu/prepare.sh\`, then
+  \`npm run bench:deno-bundle\` (writes \`.gpu/bench.js\`), then run
+  \`bash .gpu/run.sh .gpu/bench.js\` there with \`.gpu\` carried (the device tool); it prints one
+  JSON line per scenario and writes \`$OUT/bench.json\`; record it with
+  \`npm run bench -- --from-json bench.json --runtime "Deno 2.x / wgpu" --machine "..."\`.
+`;
+
+async function main(): Promise<void> {
+  const { values } = parseArgs({
+    options: {
+      frames: { type: 'string', default: '30' },
+      warmup: { type: 'string', default: '3' },
+      scenario: { type: 'string', multiple: true },
+      'no-write': { type: 'boolean' },
+      'from-json': { type: 'string' },
+      runtime: { type: 'string' },
+      machine: { type: 'string' },
+    },
+  });
+  const file = path.join(findRepoRoot(), 'BENCHMARKS.md');
+  const date = new Date().toISOString().slice(0, 10);
+  if (values['from-json']) {
+    const results = JSON.parse(readFileSync(values['from-json'], 'utf8')) as BenchRun['results'];
+    appendRun(file, { date, runtime: values.runtime ?? 'Deno (wgpu)', machine: values.machine ?? 'GPU machine', results }, BENCH_INTRO);
+    console.log(`recorded ${results.length} results in ${file}`);
+    return;
+  }
+  const session = await openHarness({ dist: ensureBuilt() });
+  const results: BenchRun['results'] = [];
+  try {
+    const browser = session.page.context().browser();
+    for (const s of scenariosByName(values.scenario)) {
+      const r = await session.call('bench', { scene: s.scene, params: s.params, width: s.width, height: s.height, frames: Number(values.frames), warmup: Number(values.warmup) });
+      results.push({ ...r, scenario: s.name });
+      console.log(JSON.stringify({ scenario: s.name, ...r }));
+    }
+    const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
+    const run: BenchRun = {
+      date,
+      runtime: `Chromium ${browser?.version() ?? ''} (headless)`.trim(),
+      machine: `${cpu}, ${os.cpus().length} cores, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, ${os.platform()}`,
+      results,
+    };
+    if (!values['no-write']) {
+      appendRun(file, run, BENCH_INTRO);
+      console.log(`recorded in ${file}`);
+    }
+  } finally {
+    await session.close();
+  }
+}
+
+main().catch((err) => {
+  console.error(`bench failed: ${err instanceof Error ? err.message : err}`);
+  process.exit(1);
+});
