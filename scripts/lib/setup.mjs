@@ -95,8 +95,11 @@ export async function ensureDeps() {
 
 /** Builds the viewer into dist/ with `npx vite build`. */
 export async function build() {
-  const code = await run('npx', ['vite', 'build']);
-  if (code !== 0) throw new StepError(`vite build failed (exit ${code})`, code);
+  // The viewer and the harness (dist/), then the library bundle (dist-lib/).
+  for (const args of [['vite', 'build'], ['vite', 'build', '-c', 'vite.lib.config.ts']]) {
+    const code = await run('npx', args);
+    if (code !== 0) throw new StepError(`${args.join(' ')} failed (exit ${code})`, code);
+  }
 }
 
 /** @param {string} cmd */

@@ -15,6 +15,8 @@ export const BENCH_SCENARIOS: BenchScenario[] = [
   { name: 'street', scene: 'street', width: 1280, height: 720 },
   { name: 'draw-calls-1000', scene: 'draw-calls', params: { n: 1000 }, width: 1280, height: 720 },
   { name: 'draw-calls-10000', scene: 'draw-calls', params: { n: 10000 }, width: 1280, height: 720 },
+  // The same 10 000 draws with every draw recorded through TypeGPU (state re-applied per draw).
+  { name: 'draw-calls-10000-typegpu', scene: 'draw-calls', params: { n: 10000, draw: 'typegpu' }, width: 1280, height: 720 },
 ];
 
 export function scenariosByName(names: string[] | undefined): BenchScenario[] {

@@ -9,7 +9,7 @@ import { num, type SceneDefinition } from './scene-types';
 // own f64-placed transform), for measuring per-draw CPU and GPU cost.
 export const drawCallsScene: SceneDefinition = {
   name: 'draw-calls',
-  description: 'N boxes, one draw each (param n, default 1000), in a square field in Helsinki.',
+  description: 'N boxes, one draw each (param n, default 1000; draw=raw|typegpu), in a square field in Helsinki.',
   options: () => ({ tonemap: 'aces', exposure: 1, background: [0.55, 0.62, 0.7] }),
   camera: (p) => {
     const side = Math.ceil(Math.sqrt(num(p, 'n', 1000)));
@@ -28,6 +28,6 @@ export const drawCallsScene: SceneDefinition = {
       const t = translation(new Float64Array(16), x * 1.6, y * 1.6, 0);
       meshes.push({ mesh: box([-0.5, -0.5, 0], [0.5, 0.5, h], color), ecefFromLocal: multiply(new Float64Array(16), base, t) });
     }
-    return [new SolidMeshLayer('draw-calls', meshes)];
+    return [new SolidMeshLayer('draw-calls', meshes, p.draw === 'typegpu' ? 'typegpu' : 'raw')];
   },
 };

@@ -73,7 +73,16 @@ export class SolidMeshLayer implements Layer {
   /** Meshes drawn in the last frame (after frustum culling). */
   drawn = 0;
 
-  constructor(readonly id: string, meshes: PlacedMesh[]) {
+  constructor(
+    readonly id: string,
+    meshes: PlacedMesh[],
+    /**
+     * 'raw': TypeGPU records the first draw (pipeline, bind group, buffers), the rest are bare
+     * drawIndexed calls on the same pass; 'typegpu': every draw goes through TypeGPU (kept to
+     * measure the difference, see BENCHMARKS.md).
+     */
+    readonly drawPath: 'raw' | 'typegpu' = 'raw',
+  ) {
     this.#meshes = meshes;
     this.#table = new TransformTable(meshes.length);
     this.#centres = new Float64Array(meshes.length * 3);
@@ -154,8 +163,13 @@ export class SolidMeshLayer implements Layer {
     if (!visible.length) return;
     this.#table.upload(g.ctx.device, g.xforms, this.#meshes.length);
     const p = g.pipeline.with(pass).with(meshVertexLayout, g.vertices).with(g.bindGroup).withIndexBuffer(g.indices, 'uint16');
-    for (const i of visible) {
-      p.drawIndexed(this.#meshes[i].mesh.indices.length, 1, this.#firstIndex[i], this.#baseVertex[i], i);
+    const count = (i: number) => this.#meshes[i].mesh.indices.length;
+    const first = visible[0];
+    p.drawIndexed(count(first), 1, this.#firstIndex[first], this.#baseVertex[first], first);
+    for (let k = 1; k < visible.length; k++) {
+      const i = visible[k];
+      if (this.drawPath === 'raw') pass.drawIndexed(count(i), 1, this.#firstIndex[i], this.#baseVertex[i], i);
+      else p.drawIndexed(count(i), 1, this.#firstIndex[i], this.#baseVertex[i], i);
     }
   }
 }
