@@ -77,6 +77,7 @@ export class Renderer {
   readonly #camera: CameraMatrices = createCameraMatrices();
   readonly #stats = new FrameStatsTracker();
   readonly #startMs = performance.now();
+  readonly #matrixHelpers = frameMatrixHelpers(this.#camera);
   #gpu: Gpu | undefined;
   #cameraSpec: CameraSpec;
   #tonemap: Tonemap;
@@ -272,7 +273,7 @@ export class Renderer {
       timeMs: t0 - this.#startMs,
       camera: this.#camera,
       target: gpu.target,
-      ...frameMatrixHelpers(this.#camera),
+      ...this.#matrixHelpers,
     };
     const onError = (owner: string, err: unknown) => this.#reportError(owner, err);
     this.#graph.run('prepare', onError, frame);
@@ -322,7 +323,8 @@ export class Renderer {
       target: undefined,
     };
     this.#presentDirty = true;
-    device.onuncapturederror = (e) => this.#reportError('webgpu', (e as GPUUncapturedErrorEvent).error.message);
+    // A listener, not onuncapturederror: renderers sharing a device must not replace each other's.
+    resources.listen<GPUUncapturedErrorEvent>(device, 'uncapturederror', (e) => this.#reportError('webgpu', e.error.message));
     const generation = this.#generation;
     void device.lost.then((info) => {
       if (this.#disposed || generation !== this.#generation) return;

@@ -166,6 +166,33 @@ describe('npm start: the viewer in headless Chromium', () => {
     });
   });
 
+  describe('pixel ratio and resize', () => {
+    let browser: Browser;
+
+    beforeAll(async () => {
+      browser = await launchChromium();
+    });
+
+    afterAll(async () => {
+      await browser?.close();
+    });
+
+    it('sizes the canvas by devicePixelRatio and follows the window', async () => {
+      const context = await browser.newContext({ viewport: { width: 320, height: 200 }, deviceScaleFactor: 2 });
+      const page = await context.newPage();
+      const errors = collectPageErrors(page);
+      await page.goto(`${server.url}?scene=street`, { waitUntil: 'load' });
+      await page.waitForFunction(() => (window as unknown as { __worldframe?: WorldframeProbe }).__worldframe?.ready === true, null, { timeout: READY_TIMEOUT_MS });
+      const size = () => page.$eval('canvas#view', (c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height]);
+      expect(await size(), explain(errors)).toEqual([640, 400]);
+      const before = await framesDrawn(page);
+      await page.setViewportSize({ width: 400, height: 240 });
+      await expect.poll(size, { timeout: 10_000 }).toEqual([800, 480]);
+      await expect.poll(() => framesDrawn(page), { timeout: 10_000, message: 'no frame after the resize' }).toBeGreaterThan(before);
+      await context.close();
+    });
+  });
+
   describe('without WebGPU', () => {
     let browser: Browser;
 

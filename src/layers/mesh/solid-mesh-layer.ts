@@ -60,6 +60,7 @@ export class SolidMeshLayer implements Layer {
   readonly #centres: Float64Array;
   readonly #radii: Float64Array;
   readonly #planes = new Float64Array(24);
+  readonly #visible: number[] = [];
   #gpu: {
     ctx: LayerContext;
     pipeline: ReturnType<typeof createPipeline>;
@@ -152,7 +153,8 @@ export class SolidMeshLayer implements Layer {
     const g = this.#gpu;
     if (!g) return;
     frustumPlanes(frame.camera.viewProj, this.#planes);
-    const visible: number[] = [];
+    const visible = this.#visible;
+    visible.length = 0;
     for (let i = 0; i < this.#meshes.length; i++) {
       const c = this.#centres;
       if (sphereInFrustum(this.#planes, c[i * 3], c[i * 3 + 1], c[i * 3 + 2], this.#radii[i]) === 'outside') continue;
