@@ -65,9 +65,19 @@ export function globeViewPose(v: GlobeView): { eye: Float64Array; forward: Float
   return { eye, forward, up, target };
 }
 
-function finish(out: CameraMatrices, width: number, height: number, fovYDeg: number, nearFar?: { near: number; far: number }): CameraMatrices {
-  const g = ecefToGeodetic(out.eye[0], out.eye[1], out.eye[2]);
-  const nf = nearFar ?? adaptiveNearFar(g.height);
+function finish(
+  out: CameraMatrices, width: number, height: number, fovYDeg: number, nearFar: { near: number; far: number } | undefined,
+  target: ArrayLike<number>,
+): CameraMatrices {
+  let nf = nearFar;
+  if (!nf) {
+    const h = ecefToGeodetic(out.eye[0], out.eye[1], out.eye[2]).height;
+    // adaptiveNearFar assumes the ground is at the ellipsoid; the looked-at point may stand on
+    // terrain well above it, so near must also stay below the eye's height above that point.
+    const aboveTarget = h - ecefToGeodetic(target[0], target[1], target[2]).height;
+    const a = adaptiveNearFar(h);
+    nf = { near: Math.min(a.near, adaptiveNearFar(aboveTarget).near), far: a.far };
+  }
   out.width = width;
   out.height = height;
   out.fovY = fovYDeg * DEG;
@@ -85,7 +95,7 @@ export function cameraFromGlobeView(
   const p = globeViewPose(v);
   out.eye.set(p.eye);
   mat4.lookAt(out.view, p.eye, p.target, p.up);
-  return finish(out, width, height, fovYDeg, nearFar);
+  return finish(out, width, height, fovYDeg, nearFar, p.target);
 }
 
 export function cameraFromLookAt(
@@ -101,7 +111,7 @@ export function cameraFromLookAt(
     up = [e[8], e[9], e[10]];
   }
   mat4.lookAt(out.view, v.eye, v.target, up);
-  return finish(out, width, height, fovYDeg, nearFar);
+  return finish(out, width, height, fovYDeg, nearFar, v.target);
 }
 
 /** Height of the eye above the ellipsoid, metres. */

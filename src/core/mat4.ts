@@ -103,7 +103,9 @@ export function lookAt(out: Mat4, eye: Vec3Like, target: Vec3Like, up: Vec3Like)
   zx /= l; zy /= l; zz /= l;
   let xx = up[1] * zz - up[2] * zy, xy = up[2] * zx - up[0] * zz, xz = up[0] * zy - up[1] * zx;
   l = Math.hypot(xx, xy, xz);
-  if (l === 0) {
+  // Nearly parallel counts as parallel: the cross product's rounding error (~1e-16 |up|) would
+  // otherwise leave x visibly off perpendicular to z (a skewed, non-rigid view).
+  if (l <= 1e-6 * Math.hypot(up[0], up[1], up[2])) {
     // up parallel to the view direction: pick any perpendicular axis.
     if (Math.abs(zx) < 0.9) { xx = 0; xy = zz; xz = -zy; } else { xx = -zz; xy = 0; xz = zx; }
     l = Math.hypot(xx, xy, xz);

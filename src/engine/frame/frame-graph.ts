@@ -37,15 +37,15 @@ export class FrameGraph {
 
   /** Adds a hook; lower `order` runs first, ties keep insertion order. Returns its removal. */
   hook<P extends PassName>(pass: P, owner: string, fn: PassHook<P>, order = 0): () => void {
-    const list = this.#hooks.get(pass) ?? [];
     const entry: Entry = { order, seq: this.#seq++, owner, fn: fn as unknown as Entry['fn'] };
-    list.push(entry);
+    // Lists are replaced, never mutated, so a hook that adds or removes hooks while its pass
+    // runs cannot shift the ones still to run (and run() stays allocation-free).
+    const list = [...(this.#hooks.get(pass) ?? []), entry];
     list.sort((a, b) => a.order - b.order || a.seq - b.seq);
     this.#hooks.set(pass, list);
     return () => {
       const l = this.#hooks.get(pass);
-      const i = l?.indexOf(entry) ?? -1;
-      if (l && i >= 0) l.splice(i, 1);
+      if (l?.includes(entry)) this.#hooks.set(pass, l.filter((e) => e !== entry));
     };
   }
 

@@ -40,7 +40,9 @@ export class FrameStatsTracker {
     this.#frames++;
     this.#push(this.#cpu, cpuMs);
     this.lastCpuMs = cpuMs;
-    this.#push(this.#starts, startMs);
+    // Keep a second of starts, not WINDOW of them: fps must be able to exceed 60.
+    this.#starts.push(startMs);
+    while (startMs - this.#starts[0] > 1000) this.#starts.shift();
   }
 
   frameDone(totalMs: number): void {

@@ -5,6 +5,7 @@ import { frustumPlanes, sphereInFrustum } from '../../core/frustum';
 import type { FrameInfo } from '../../engine/frame/frame-info';
 import { REVERSED_Z_DEPTH, SCENE_SAMPLES, sceneColorTargets } from '../../engine/frame/scene-target';
 import type { Layer, LayerContext } from '../../engine/layer';
+import { DrawList } from '../common/draw-list';
 import { TransformArray, TransformTable } from '../common/transform-table';
 import { ellipsoidPatches, PATCH_VERTEX_FLOATS, type EllipsoidPatch, type PatchOptions } from './ellipsoid-patches';
 
@@ -70,15 +71,20 @@ export class GlobeLayer implements Layer {
   readonly #patches: EllipsoidPatch[];
   readonly #table: TransformTable;
   readonly #planes = new Float64Array(24);
-  readonly #visible: number[] = [];
+  readonly #draws: DrawList;
   #sun: [number, number, number];
-  #gpu: { ctx: LayerContext; draw: (pass: GPURenderPassEncoder, visible: number[]) => void; xforms: GPUBuffer; writeLight: () => void } | undefined;
+  #gpu: { ctx: LayerContext; draw: (pass: GPURenderPassEncoder) => void; xforms: GPUBuffer; writeLight: () => void } | undefined;
+  #indicesPerPatch = 0;
+  #verticesPerPatch = 0;
   /** Patches drawn in the last frame (after frustum culling). */
   drawn = 0;
 
   constructor(readonly options: GlobeOptions = {}) {
     this.#patches = ellipsoidPatches(options.patches);
     this.#table = new TransformTable(this.#patches.length);
+    this.#draws = new DrawList(this.#patches.length);
+    this.#verticesPerPatch = this.#patches[0].vertices.length / PATCH_VERTEX_FLOATS;
+    this.#indicesPerPatch = this.#patches[0].indices.length;
     const s = options.sunDirection ?? [0.62, -0.35, 0.7];
     const l = Math.hypot(...s);
     this.#sun = [s[0] / l, s[1] / l, s[2] / l];
@@ -97,8 +103,6 @@ export class GlobeLayer implements Layer {
 
   attach(ctx: LayerContext): void {
     const { device, root, resources } = ctx;
-    const verticesPerPatch = this.#patches[0].vertices.length / PATCH_VERTEX_FLOATS;
-    const indicesPerPatch = this.#patches[0].indices.length;
     const vdata = new Float32Array(this.#patches.length * this.#patches[0].vertices.length);
     this.#patches.forEach((p, i) => vdata.set(p.vertices, i * p.vertices.length));
     const vertices = resources.buffer(device, { label: 'globe-vertices', size: vdata.byteLength, usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
@@ -126,10 +130,8 @@ export class GlobeLayer implements Layer {
       ctx,
       xforms,
       writeLight,
-      draw: (pass, visible) => {
-        const p = pipeline.with(pass).with(globeVertexLayout, vertices).with(bindGroup).withIndexBuffer(indices, 'uint16');
-        for (const i of visible) p.drawIndexed(indicesPerPatch, 1, 0, i * verticesPerPatch, i);
-      },
+      draw: (pass) =>
+        this.#draws.record(pipeline.with(pass).with(globeVertexLayout, vertices).with(bindGroup).withIndexBuffer(indices, 'uint16'), pass),
     };
     ctx.hook('scene', (pass, frame) => this.#record(pass, frame));
   }
@@ -144,7 +146,7 @@ export class GlobeLayer implements Layer {
     frustumPlanes(frame.camera.viewProj, this.#planes);
     const eye = frame.camera.eye;
     const eyeR = Math.hypot(eye[0], eye[1], eye[2]);
-    this.#visible.length = 0;
+    this.#draws.clear();
     for (let i = 0; i < this.#patches.length; i++) {
       const p = this.#patches[i];
       const c = p.centre;
@@ -153,10 +155,11 @@ export class GlobeLayer implements Layer {
       const dot = (c[0] * eye[0] + c[1] * eye[1] + c[2] * eye[2]) / eyeR;
       if (dot + p.radius < 0 && eyeR > 7e6) continue;
       frame.clipFromCentre(c, this.#table.scratch, i * 16);
-      this.#visible.push(i);
+      this.#draws.push(this.#indicesPerPatch, 0, i * this.#verticesPerPatch, i);
     }
-    this.drawn = this.#visible.length;
+    this.drawn = this.#draws.length;
+    if (!this.drawn) return;
     this.#table.upload(g.ctx.device, g.xforms, this.#patches.length);
-    g.draw(pass, this.#visible);
+    g.draw(pass);
   }
 }

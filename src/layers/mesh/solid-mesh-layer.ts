@@ -6,6 +6,7 @@ import { transformPoint } from '../../core/mat4';
 import type { FrameInfo } from '../../engine/frame/frame-info';
 import { REVERSED_Z_DEPTH, SCENE_SAMPLES, sceneColorTargets } from '../../engine/frame/scene-target';
 import type { Layer, LayerContext } from '../../engine/layer';
+import { DrawList, type DrawPath } from '../common/draw-list';
 import { TransformArray, TransformTable } from '../common/transform-table';
 import type { ColoredMesh } from './shapes';
 
@@ -60,7 +61,7 @@ export class SolidMeshLayer implements Layer {
   readonly #centres: Float64Array;
   readonly #radii: Float64Array;
   readonly #planes = new Float64Array(24);
-  readonly #visible: number[] = [];
+  readonly #draws: DrawList;
   #gpu: {
     ctx: LayerContext;
     pipeline: ReturnType<typeof createPipeline>;
@@ -77,13 +78,10 @@ export class SolidMeshLayer implements Layer {
   constructor(
     readonly id: string,
     meshes: PlacedMesh[],
-    /**
-     * 'raw': TypeGPU records the first draw (pipeline, bind group, buffers), the rest are bare
-     * drawIndexed calls on the same pass; 'typegpu': every draw goes through TypeGPU (kept to
-     * measure the difference, see BENCHMARKS.md).
-     */
-    readonly drawPath: 'raw' | 'typegpu' = 'raw',
+    /** How the draws are recorded (see DrawList); 'typegpu' is kept for benchmarks. */
+    readonly drawPath: DrawPath = 'raw',
   ) {
+    this.#draws = new DrawList(meshes.length);
     this.#meshes = meshes;
     this.#table = new TransformTable(meshes.length);
     this.#centres = new Float64Array(meshes.length * 3);
@@ -153,26 +151,18 @@ export class SolidMeshLayer implements Layer {
     const g = this.#gpu;
     if (!g) return;
     frustumPlanes(frame.camera.viewProj, this.#planes);
-    const visible = this.#visible;
-    visible.length = 0;
+    const draws = this.#draws;
+    draws.clear();
     for (let i = 0; i < this.#meshes.length; i++) {
       const c = this.#centres;
       if (sphereInFrustum(this.#planes, c[i * 3], c[i * 3 + 1], c[i * 3 + 2], this.#radii[i]) === 'outside') continue;
       frame.clipFromLocal(this.#meshes[i].ecefFromLocal, this.#table.scratch, i * 16);
-      visible.push(i);
+      draws.push(this.#meshes[i].mesh.indices.length, this.#firstIndex[i], this.#baseVertex[i], i);
     }
-    this.drawn = visible.length;
-    if (!visible.length) return;
+    this.drawn = draws.length;
+    if (!draws.length) return;
     this.#table.upload(g.ctx.device, g.xforms, this.#meshes.length);
-    const p = g.pipeline.with(pass).with(meshVertexLayout, g.vertices).with(g.bindGroup).withIndexBuffer(g.indices, 'uint16');
-    const count = (i: number) => this.#meshes[i].mesh.indices.length;
-    const first = visible[0];
-    p.drawIndexed(count(first), 1, this.#firstIndex[first], this.#baseVertex[first], first);
-    for (let k = 1; k < visible.length; k++) {
-      const i = visible[k];
-      if (this.drawPath === 'raw') pass.drawIndexed(count(i), 1, this.#firstIndex[i], this.#baseVertex[i], i);
-      else p.drawIndexed(count(i), 1, this.#firstIndex[i], this.#baseVertex[i], i);
-    }
+    draws.record(g.pipeline.with(pass).with(meshVertexLayout, g.vertices).with(g.bindGroup).withIndexBuffer(g.indices, 'uint16'), pass, this.drawPath);
   }
 }
 
