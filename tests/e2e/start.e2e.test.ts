@@ -166,6 +166,35 @@ describe('npm start: the viewer in headless Chromium', () => {
     });
   });
 
+  describe('device loss on a canvas', () => {
+    let browser: Browser;
+
+    beforeAll(async () => {
+      browser = await launchChromium();
+    });
+
+    afterAll(async () => {
+      await browser?.close();
+    });
+
+    it('recovers from device.destroy(): the canvas draws again on a new device', async () => {
+      const page = await browser.newPage({ viewport: { width: 320, height: 200 } });
+      const errors = collectPageErrors(page);
+      await page.goto(`${server.url}?scene=globe`, { waitUntil: 'load' });
+      await page.waitForFunction(() => (window as unknown as { __worldframe?: WorldframeProbe }).__worldframe?.ready === true, null, { timeout: READY_TIMEOUT_MS });
+      const generation = () => page.evaluate(() => (window as unknown as { __worldframe: { renderer: { generation: number } } }).__worldframe.renderer.generation);
+      expect(await generation()).toBe(0);
+      const before = await framesDrawn(page);
+      await page.evaluate(() => (window as unknown as { __worldframe: { renderer: { forceDeviceLoss(): void } } }).__worldframe.renderer.forceDeviceLoss());
+      await expect.poll(generation, { timeout: 20_000, message: `no recovery${explain(errors)}` }).toBe(1);
+      await expect.poll(() => framesDrawn(page), { timeout: 10_000 }).toBeGreaterThan(before);
+      await expect.poll(() => page.locator('#status').innerText(), { timeout: 10_000 }).toBe('');
+      const shot = await (await page.$('canvas#view'))!.screenshot({ type: 'png' });
+      expect(fractionDifferentFromFirstPixel(shot), 'canvas blank after recovery').toBeGreaterThan(0.05);
+      await page.close();
+    });
+  });
+
   describe('pixel ratio and resize', () => {
     let browser: Browser;
 
