@@ -15,6 +15,8 @@ export interface HarnessRenderRequest {
   height: number;
   tonemap?: Tonemap;
   exposure?: number;
+  /** Longest wait for streamed data before the pixels are read (ms). */
+  settleMs?: number;
 }
 
 export interface HarnessImage {
@@ -35,17 +37,18 @@ function overrides(req: HarnessRenderRequest): Partial<RendererOptions> {
   return { ...(req.tonemap ? { tonemap: req.tonemap } : {}), ...(req.exposure !== undefined ? { exposure: req.exposure } : {}) };
 }
 
-async function collectErrors(r: Renderer): Promise<string[]> {
-  const errors: string[] = [];
-  r.events.on('error', (e) => errors.push(`${e.source}: ${e.message}`));
-  return errors;
+/** Errors the renderer reported so far (also those raised while the scene was being built). */
+function errorsOf(r: Renderer): string[] {
+  return r.errors.map((e) => `${e.source}: ${e.message}`);
 }
 
 async function render(req: HarnessRenderRequest): Promise<HarnessImage & { errors: string[] }> {
   const r = await createSceneRenderer({ width: req.width, height: req.height }, req.scene, req.params, overrides(req));
-  const errors = await collectErrors(r);
   try {
+    const settled = await r.settle(req.settleMs ?? 30_000);
     const px = await r.readPixels();
+    const errors = errorsOf(r);
+    if (!settled) errors.push('harness: the view did not settle (data still loading)');
     return { width: px.width, height: px.height, rgba: toBase64(px.data), errors };
   } finally {
     r.dispose();
@@ -138,6 +141,18 @@ function summarize(i: GPUAdapterInfo) {
   return { vendor: i.vendor, architecture: i.architecture, device: i.device, description: i.description };
 }
 
-const harness = { render, lifecycle, deviceLoss, bench, webgpuInfo, ready: true };
+/** Renders a scene until it settles and reports what its layers say about themselves. */
+async function inspect(req: HarnessRenderRequest) {
+  const r = await createSceneRenderer({ width: req.width, height: req.height }, req.scene, req.params, overrides(req));
+  try {
+    const settled = await r.settle(req.settleMs ?? 30_000);
+    const layers = r.layers.map((l) => ({ id: l.id, stats: (l as { stats?: unknown }).stats ?? null, busy: l.busy?.() ?? false }));
+    return { settled, layers, errors: errorsOf(r), frames: r.stats.frames };
+  } finally {
+    r.dispose();
+  }
+}
+
+const harness = { render, inspect, lifecycle, deviceLoss, bench, webgpuInfo, ready: true };
 export type Harness = typeof harness;
 (window as unknown as { __harness: Harness }).__harness = harness;

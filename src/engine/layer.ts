@@ -1,5 +1,6 @@
 import type { TgpuRoot } from 'typegpu';
 import type { PassHook, PassName } from './frame/frame-graph';
+import type { MipmapGenerator } from './gpu/mipmaps';
 import type { ResourceRegistry } from './gpu/resources';
 
 /** What a layer gets when it is attached to a renderer (again after every device loss). */
@@ -9,6 +10,8 @@ export interface LayerContext {
   /** Owns this layer's GPU objects for this device: released on detach and on device loss. */
   readonly resources: ResourceRegistry;
   readonly outputFormat: GPUTextureFormat;
+  /** Fills a texture's mip chain on the GPU (shared by all layers of this renderer). */
+  readonly mipmaps: MipmapGenerator;
   /** Adds a hook to a named pass; removed automatically when the layer detaches. */
   hook<P extends PassName>(pass: P, fn: PassHook<P>, order?: number): void;
   /** Asks for a new frame (coalesced; an idle view draws nothing). */
@@ -27,4 +30,6 @@ export interface Layer {
   attach(ctx: LayerContext): void;
   /** Optional extra clean-up; GPU objects in ctx.resources and hooks are released for it. */
   detach?(): void;
+  /** True while the layer still has work in flight (data loading, uploads) that will change the picture. */
+  busy?(): boolean;
 }

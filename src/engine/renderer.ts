@@ -10,6 +10,7 @@ import { CanvasOutput, TextureOutput, type Output } from './frame/output';
 import { createSceneTarget, releaseSceneTarget, scenePassDescriptor, type SceneTarget } from './frame/scene-target';
 import { acquireDevice, adapterLabel, adoptDevice, type AcquiredDevice } from './gpu/device';
 import { GpuTimer } from './gpu/gpu-timer';
+import { MipmapGenerator } from './gpu/mipmaps';
 import { ReadbackBelt, type Pixels } from './gpu/readback';
 import { ResourceRegistry } from './gpu/resources';
 import { attachPointerControls } from './canvas/pointer-controls';
@@ -64,6 +65,7 @@ interface Gpu {
   present: PresentPass;
   timer: GpuTimer | undefined;
   readback: ReadbackBelt;
+  mipmaps: MipmapGenerator;
   target: SceneTarget | undefined;
 }
 
@@ -76,6 +78,7 @@ export class Renderer {
   readonly #output: Output;
   readonly #camera: CameraMatrices = createCameraMatrices();
   readonly #stats = new FrameStatsTracker();
+  readonly #errors: Array<{ source: string; message: string }> = [];
   readonly #startMs = performance.now();
   readonly #matrixHelpers = frameMatrixHelpers(this.#camera);
   #gpu: Gpu | undefined;
@@ -231,6 +234,28 @@ export class Renderer {
     await this.#gpu?.acquired.device.queue.onSubmittedWorkDone();
   }
 
+  /** True while some layer still loads or uploads something that will change the picture. */
+  get busy(): boolean {
+    return this.layers.some((l) => l.busy?.() ?? false);
+  }
+
+  /**
+   * Draws frames until no layer is busy (all data in view loaded and uploaded), or the
+   * timeout passes; resolves with whether the view settled.
+   */
+  async settle(timeoutMs = 30_000): Promise<boolean> {
+    const end = performance.now() + timeoutMs;
+    for (;;) {
+      await this.renderNow();
+      if (!this.busy) {
+        await this.renderNow(); // one more frame with everything that just arrived
+        if (!this.busy) return true;
+      }
+      if (performance.now() > end) return false;
+      await new Promise((r) => setTimeout(r, 15));
+    }
+  }
+
   /** Draws a frame and reads the presented image back as RGBA8. */
   async readPixels(): Promise<Pixels> {
     this.#drawFrame();
@@ -320,6 +345,7 @@ export class Renderer {
       present: new PresentPass(root, resources, this.#output.format),
       timer: acquired.timestamps ? new GpuTimer(device, resources) : undefined,
       readback: new ReadbackBelt(device, resources),
+      mipmaps: new MipmapGenerator(root),
       target: undefined,
     };
     this.#presentDirty = true;
@@ -374,6 +400,7 @@ export class Renderer {
       device: gpu.acquired.device,
       resources: reg,
       outputFormat: this.#output.format,
+      mipmaps: gpu.mipmaps,
       hook: (pass, fn, order) => void this.#graph.hook(pass, layer.id, fn, order),
       requestRender: () => this.requestRender(),
       reportError: (message) => this.#reportError(layer.id, message),
@@ -398,7 +425,14 @@ export class Renderer {
 
   #reportError(source: string, err: unknown): void {
     const message = err instanceof Error ? err.message : String(err);
+    this.#errors.push({ source, message });
+    if (this.#errors.length > 100) this.#errors.shift();
     this.events.emit('error', { source, message });
+  }
+
+  /** The most recent errors (up to 100), including those before anyone listened. */
+  get errors(): ReadonlyArray<{ source: string; message: string }> {
+    return [...this.#errors];
   }
 
   // ---- canvas --------------------------------------------------------------------------------

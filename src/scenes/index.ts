@@ -3,13 +3,14 @@ import { globeScene } from './globe';
 import { precisionQuadScene } from './precision-quad';
 import type { SceneDefinition } from './scene-types';
 import { streetScene } from './street';
+import { tilesSampleScene } from './tiles-samples';
 import { tonemapSwatchesScene } from './tonemap-swatches';
 
 export type { SceneDefinition, SceneParams } from './scene-types';
 
 /** The named scenes shared by the viewer, the render CLI, the render tests and the benchmarks. */
 export const SCENES: Record<string, SceneDefinition> = Object.fromEntries(
-  [globeScene, streetScene, precisionQuadScene, tonemapSwatchesScene, drawCallsScene].map((s) => [s.name, s]),
+  [globeScene, streetScene, precisionQuadScene, tonemapSwatchesScene, drawCallsScene, tilesSampleScene].map((s) => [s.name, s]),
 );
 
 export function sceneByName(name: string): SceneDefinition {

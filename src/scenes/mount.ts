@@ -8,6 +8,6 @@ export async function createSceneRenderer(
 ): Promise<Renderer> {
   const scene = sceneByName(name);
   const renderer = await Renderer.create(target, { ...scene.options?.(params), camera: scene.camera(params), ...overrides });
-  for (const layer of scene.layers(params, renderer)) renderer.addLayer(layer);
+  for (const layer of await scene.layers(params, renderer)) renderer.addLayer(layer);
   return renderer;
 }

@@ -10,7 +10,7 @@ export interface SceneDefinition {
   /** Renderer options the scene wants (look, projection); callers may override. */
   options?(params: SceneParams): Partial<RendererOptions>;
   camera(params: SceneParams): CameraSpec;
-  layers(params: SceneParams, renderer: Renderer): Layer[];
+  layers(params: SceneParams, renderer: Renderer): Layer[] | Promise<Layer[]>;
 }
 
 export const num = (p: SceneParams, key: string, fallback: number): number => {

@@ -1,0 +1,209 @@
+import { load } from '@loaders.gl/core';
+import { Tiles3DLoader } from '@loaders.gl/3d-tiles';
+import { Tileset3D, type Tile3D } from '@loaders.gl/tiles';
+import { Matrix4 } from '@math.gl/core';
+import type { CameraMatrices } from '../../core/camera';
+import { horizonFactor } from '../../core/lod/horizon-sse';
+import { maxScale, screenSpaceError, type SseView } from '../../core/lod/screen-space-error';
+import type { TileRecord, TileStream, TileStreamListener } from '../../core/tiles/tile-stream';
+import { ecefToGeodetic } from '../../core/wgs84';
+import { geometryFromContent, type DecodedTileContent } from './gltf-geometry';
+import { setTileHooks } from './tile-hooks';
+import { SelectionViewport } from './selection-viewport';
+
+// A 3D Tiles tileset streamed by loaders.gl: it traverses, requests, caches and decodes;
+// this turns our camera into its selection viewport, steers its screen-space error (field of
+// view, the horizon term, the memory budget), orders requests, and hands decoded tiles over
+// as canonical geometry. Drawing is the tiles layer's.
+
+export interface TilesetSourceOptions {
+  /** Requests in flight at most (default 16). */
+  maxRequests?: number;
+  /** Byte budget for tile memory (default 256 MiB); the SSE rises when it is exceeded. */
+  memoryBudgetBytes?: number;
+  /** Target screen-space error in pixels (default 16). */
+  maximumScreenSpaceError?: number;
+  /** ECEF from the tileset's own frame, for tilesets in local coordinates. */
+  modelMatrix?: ArrayLike<number>;
+  /** Horizon term: base density (1/m) and strength (pixels). */
+  horizonDensity?: number;
+  horizonFactor?: number;
+  /** Extra loaders.gl load options (fetch headers, query parameters for keys). */
+  loadOptions?: Record<string, unknown>;
+}
+
+
+type LoadersTile = Tile3D & {
+  content: (DecodedTileContent & Record<string, unknown>) | null;
+  boundingVolume: { center: ArrayLike<number> };
+  tileDrawn?: boolean;
+  _getPriority(): number;
+  url: string;
+};
+
+export class TilesetSource implements TileStream {
+  readonly #tileset: Tileset3D;
+  readonly #viewport = new SelectionViewport();
+  readonly #records = new Map<string, TileRecord>();
+  readonly #opts: Required<Pick<TilesetSourceOptions, 'horizonDensity' | 'horizonFactor'>>;
+  readonly #listeners = new Set<TileStreamListener>();
+  #viewDir = [0, 0, -1];
+  #eye = [0, 0, 0];
+  readonly #sseView: SseView = { heightPx: 1, fovY: 1, horizonDensity: 0, horizonStrength: 0 };
+  #counts = { completed: 0, failed: 0, unloaded: 0 };
+  selected: TileRecord[] = [];
+
+  private constructor(json: unknown, url: string, opts: TilesetSourceOptions, loadOptions: Record<string, unknown>) {
+    this.#opts = { horizonDensity: opts.horizonDensity ?? 2.0e-4, horizonFactor: opts.horizonFactor ?? 24 };
+    this.#tileset = new Tileset3D(json as never, {
+      maxRequests: opts.maxRequests ?? 16,
+      maximumMemoryUsage: (opts.memoryBudgetBytes ?? 256 * 2 ** 20) / 2 ** 20,
+      memoryCacheOverflow: 0,
+      memoryAdjustedScreenSpaceError: true,
+      maximumScreenSpaceError: opts.maximumScreenSpaceError ?? 16,
+      ...(opts.modelMatrix ? { modelMatrix: new Matrix4(Array.from(opts.modelMatrix)) } : {}),
+      loadOptions,
+      onTileLoad: (t: Tile3D) => this.#onLoad(t as LoadersTile),
+      onTileUnload: (t: Tile3D) => this.#onUnload(t as LoadersTile),
+      onTileError: (t: Tile3D, message: string) => this.#fail(tileUrl(t as LoadersTile) ?? url, message),
+    } as never);
+    setTileHooks(this.#tileset, {
+      priority: (t, base) => this.#priority(t as LoadersTile, base),
+      screenSpaceError: (t, useParent) => this.#sse(t as LoadersTile, useParent),
+    });
+  }
+
+  static async open(url: string, opts: TilesetSourceOptions = {}): Promise<TilesetSource> {
+    const loadOptions = {
+      worker: false, // workers would be fetched from a CDN; decoding stays in this thread
+      '3d-tiles': { loadGLTF: true },
+      gltf: { loadImages: true, decompressMeshes: true },
+      ...opts.loadOptions,
+    };
+    let json: unknown;
+    try {
+      json = await load(url, Tiles3DLoader, loadOptions as never);
+    } catch (err) {
+      throw new Error(`tileset ${url} could not be loaded: ${(err as Error).message}`);
+    }
+    const source = new TilesetSource(json, url, opts, loadOptions);
+    await (source.#tileset as unknown as { tilesetInitializationPromise: Promise<void> }).tilesetInitializationPromise;
+    return source;
+  }
+
+  listen(l: TileStreamListener): () => void {
+    this.#listeners.add(l);
+    return () => this.#listeners.delete(l);
+  }
+
+  get tileset(): Tileset3D {
+    return this.#tileset;
+  }
+
+  get counts(): Readonly<{ completed: number; failed: number; unloaded: number }> {
+    return this.#counts;
+  }
+
+  /** Bytes loaders.gl counts against the budget (our GPU bytes once uploaded). */
+  get memoryBytes(): number {
+    return (this.#tileset as unknown as { gpuMemoryUsageInBytes: number }).gpuMemoryUsageInBytes;
+  }
+
+  get loading(): number {
+    return (this.#tileset as unknown as { _pendingCount: number })._pendingCount;
+  }
+
+  /** Runs one traversal for this camera; `selected` then lists the tiles to draw. */
+  update(camera: CameraMatrices): void {
+    const ts = this.#tileset as unknown as { doUpdate(v: unknown): void; selectedTiles: LoadersTile[] };
+    const v = camera.view;
+    this.#viewDir = [-v[2], -v[6], -v[10]];
+    const alt = ecefToGeodetic(camera.eye[0], camera.eye[1], camera.eye[2]).height;
+    this.#sseView.heightPx = camera.height;
+    this.#sseView.fovY = camera.fovY;
+    this.#sseView.horizonDensity = this.#opts.horizonDensity * horizonFactor(this.#viewDir, camera.eye, alt);
+    this.#sseView.horizonStrength = this.#opts.horizonFactor;
+    this.#eye = [camera.eye[0], camera.eye[1], camera.eye[2]];
+    ts.doUpdate(this.#viewport.update(camera));
+    this.selected.length = 0;
+    for (const t of ts.selectedTiles) {
+      const r = this.#records.get(t.id);
+      if (r) this.selected.push(r);
+    }
+  }
+
+  /** Tells loaders.gl a tile reached the screen, so it can let go of the tiles it held back. */
+  markDrawn(id: string): void {
+    const t = (this.#tileset as unknown as { _tiles: Record<string, LoadersTile> })._tiles[id];
+    if (t) t.tileDrawn = true;
+  }
+
+  /** The layer calls this once the tile is on the GPU: the decoded arrays can go. */
+  releaseCpu(id: string, gpuBytes: number): void {
+    const r = this.#records.get(id);
+    if (r) r.geometry = null;
+    const t = (this.#tileset as unknown as { _tiles: Record<string, LoadersTile> })._tiles[id];
+    const ts = this.#tileset as unknown as { gpuMemoryUsageInBytes: number };
+    if (t?.content) {
+      // Keep the content object (loaders.gl would fetch the tile again without it), drop its arrays.
+      for (const k of ['gltf', 'attributes', 'featureTableBinary', 'batchTableBinary', 'batchTableJson']) delete t.content[k];
+      const before = (t as unknown as { gpuMemoryUsageInBytes: number }).gpuMemoryUsageInBytes ?? 0;
+      (t as unknown as { gpuMemoryUsageInBytes: number }).gpuMemoryUsageInBytes = gpuBytes;
+      ts.gpuMemoryUsageInBytes += gpuBytes - before;
+    }
+  }
+
+  /** Our SSE: the geometric error scaled by the tile's transform, the horizon term ours. */
+  #sse(t: LoadersTile, useParent: boolean): number {
+    const tt = t as unknown as { lodMetricValue: number; parent?: { lodMetricValue: number }; computedTransform: ArrayLike<number>; _distanceToCamera: number };
+    const error = useParent ? (tt.parent?.lodMetricValue ?? tt.lodMetricValue) : tt.lodMetricValue;
+    return screenSpaceError(error * maxScale(tt.computedTransform), tt._distanceToCamera, this.#sseView);
+  }
+
+  /** Lower loads first: loaders.gl's SSE order, then tiles nearer the screen centre. */
+  #priority(t: LoadersTile, base: number): number {
+    const eye = this.#eye;
+    const dir = this.#viewDir;
+    const c = t.boundingVolume.center;
+    const dx = c[0] - eye[0], dy = c[1] - eye[1], dz = c[2] - eye[2];
+    const cos = (dx * dir[0] + dy * dir[1] + dz * dir[2]) / (Math.hypot(dx, dy, dz) || 1);
+    return base + Math.max(1 - cos, 0) * 8;
+  }
+
+  #onLoad(t: LoadersTile): void {
+    if (!t.content) return;
+    const c = t.boundingVolume.center;
+    const centre: [number, number, number] = [c[0], c[1], c[2]];
+    try {
+      const geometry = geometryFromContent(t.content, centre);
+      const record: TileRecord = { id: t.id, geometry, centre, radius: geometry.radius };
+      this.#records.set(t.id, record);
+      this.#counts.completed++;
+      for (const l of this.#listeners) l.loaded?.(record);
+    } catch (err) {
+      this.#fail(tileUrl(t) ?? 'tile', (err as Error).message);
+    }
+  }
+
+  #onUnload(t: LoadersTile): void {
+    this.#records.delete(t.id);
+    this.#counts.unloaded++;
+    for (const l of this.#listeners) l.unloaded?.(t.id);
+  }
+
+  #fail(url: string, message: string): void {
+    this.#counts.failed++;
+    for (const l of this.#listeners) l.error?.(url, message);
+  }
+
+  destroy(): void {
+    (this.#tileset as unknown as { destroy(): void }).destroy();
+    this.#records.clear();
+  }
+}
+
+function tileUrl(t: LoadersTile): string | undefined {
+  const ts = (t as unknown as { tileset?: { getTileUrl?(u: string): string } }).tileset;
+  const content = (t as unknown as { contentUrl?: string }).contentUrl;
+  return content ? (ts?.getTileUrl?.(content) ?? content) : undefined;
+}
