@@ -17,11 +17,12 @@ export interface HarnessSession {
   close(): Promise<void>;
 }
 
-export async function openHarness(opts: { dist?: string; browser?: Browser } = {}): Promise<HarnessSession> {
+/** `mounts` adds URL prefixes served from folders (tests' fixtures); /data/ is ../shared/data. */
+export async function openHarness(opts: { dist?: string; browser?: Browser; mounts?: Record<string, string> } = {}): Promise<HarnessSession> {
   const dist = opts.dist ?? path.join(findRepoRoot(), 'dist');
   if (!existsSync(path.join(dist, 'harness.html'))) throw new Error(`${dist}/harness.html is missing: run the build first (npm run build)`);
   const data = defaultDataDir();
-  const server: RunningServer = await startServer({ root: dist, port: 0, mounts: data ? { '/data/': data } : {} });
+  const server: RunningServer = await startServer({ root: dist, port: 0, mounts: { ...(data ? { '/data/': data } : {}), ...opts.mounts } });
   const ownBrowser = !opts.browser;
   const browser = opts.browser ?? (await launchChromium());
   const page = await browser.newPage();

@@ -6,3 +6,4 @@ export { relativeToCentre, viewMatrixRelativeToEye, relativeToEye, eyeFromView, 
 export type { Mat4 } from './mat4.js';
 export * from './projection.js';
 export * from './frustum.js';
+export * from './tf/index.js';

@@ -20,8 +20,16 @@ interface Sample {
 const DRAGON_ECEF = [1215107.7612304366, -4736682.902037748, 4081926.095098698];
 const dragon = ecefToGeodetic(DRAGON_ECEF[0], DRAGON_ECEF[1], DRAGON_ECEF[2]);
 const SITE = { lat: 60.17, lng: 24.94, height: 0 };
-const localCamera = (range: number, tilt = 50): CameraSpec => ({
-  globe: { lat: SITE.lat, lng: SITE.lng, altitude: SITE.height, range, heading: 20, tilt },
+/** Looks at the point (east, north, up) metres from SITE. */
+const localCamera = (east: number, north: number, up: number, range: number, tilt = 50, heading = 20): CameraSpec => ({
+  globe: {
+    lat: SITE.lat + north / 111_320,
+    lng: SITE.lng + east / (111_320 * Math.cos((SITE.lat * Math.PI) / 180)),
+    altitude: SITE.height + up,
+    range,
+    heading,
+    tilt,
+  },
 });
 
 export const TILE_SAMPLES: Record<string, Sample> = {
@@ -29,9 +37,10 @@ export const TILE_SAMPLES: Record<string, Sample> = {
     url: '/data/3d-tiles-samples/1.0/TilesetWithDiscreteLOD/tileset.json',
     camera: { globe: { lat: dragon.lat, lng: dragon.lon, altitude: dragon.height, range: 2600, heading: 0, tilt: 45 } },
   },
-  implicit: { url: '/data/3d-tiles-samples/1.1/SparseImplicitQuadtree/tileset.json', local: { scale: 100 }, camera: { globe: { lat: SITE.lat, lng: SITE.lng + 0.0009, altitude: 0, range: 220, heading: 0, tilt: 0 } } },
-  multiple: { url: '/data/3d-tiles-samples/1.1/MultipleContents/tileset.json', local: { scale: 100 }, camera: localCamera(260, 40) },
-  bbox: { url: '/data/3d-tiles-samples/1.1/BoundingBoxTests/0_0_2-1_1_4/tileset.json', local: { scale: 20 }, camera: localCamera(250, 55) },
+  // Unit squares and boxes, scaled to metres: the camera looks at each one's centre.
+  implicit: { url: '/data/3d-tiles-samples/1.1/SparseImplicitQuadtree/tileset.json', local: { scale: 100 }, camera: localCamera(50, 50, 0, 160, 0, 0) },
+  multiple: { url: '/data/3d-tiles-samples/1.1/MultipleContents/tileset.json', local: { scale: 100 }, camera: localCamera(50, -50, 0, 220, 35) },
+  bbox: { url: '/data/3d-tiles-samples/1.1/BoundingBoxTests/0_0_2-1_1_4/tileset.json', local: { scale: 20 }, camera: localCamera(10, 10, 60, 160, 55) },
 };
 
 function sampleOf(p: SceneParams): Sample {

@@ -247,6 +247,8 @@ export function geometryFromContent(content: DecodedTileContent, centre: [number
     const scene = typeof g.scene === 'object' ? g.scene : g.scenes?.[typeof g.scene === 'number' ? g.scene : 0];
     const roots = scene?.nodes ?? g.nodes ?? [];
     for (const n of roots) walk(n, model, primitives, bounds);
+    // loaders.gl parses some garbage as an empty glTF: nothing to draw is a broken tile.
+    if (primitives.length === 0) throw new UnsupportedTileContentError('the glTF has no mesh to draw (empty or corrupt content)');
     return finish(bounds, primitives);
   }
   if (content.attributes?.positions) {

@@ -47,6 +47,8 @@ export class TilesetSource implements TileStream {
   readonly #records = new Map<string, TileRecord>();
   readonly #opts: Required<Pick<TilesetSourceOptions, 'horizonDensity' | 'horizonFactor'>>;
   readonly #listeners = new Set<TileStreamListener>();
+  /** Problems found in the tileset itself, told to every listener when it joins. */
+  readonly #openIssues: Array<[string, string]> = [];
   #viewDir = [0, 0, -1];
   #eye = [0, 0, 0];
   readonly #sseView: SseView = { heightPx: 1, fovY: 1, horizonDensity: 0, horizonStrength: 0 };
@@ -67,6 +69,7 @@ export class TilesetSource implements TileStream {
       onTileUnload: (t: Tile3D) => this.#onUnload(t as LoadersTile),
       onTileError: (t: Tile3D, message: string) => this.#fail(tileUrl(t as LoadersTile) ?? url, message),
     } as never);
+    this.#openIssues.push(...unsupportedContents(json, url));
     setTileHooks(this.#tileset, {
       priority: (t, base) => this.#priority(t as LoadersTile, base),
       screenSpaceError: (t, useParent) => this.#sse(t as LoadersTile, useParent),
@@ -93,6 +96,7 @@ export class TilesetSource implements TileStream {
 
   listen(l: TileStreamListener): () => void {
     this.#listeners.add(l);
+    for (const [url, message] of this.#openIssues) l.error?.(url, message);
     return () => this.#listeners.delete(l);
   }
 
@@ -206,4 +210,19 @@ function tileUrl(t: LoadersTile): string | undefined {
   const ts = (t as unknown as { tileset?: { getTileUrl?(u: string): string } }).tileset;
   const content = (t as unknown as { contentUrl?: string }).contentUrl;
   return content ? (ts?.getTileUrl?.(content) ?? content) : undefined;
+}
+
+/** Tiles with 3D Tiles 1.1 multiple contents, which loaders.gl does not load: named, not silent. */
+function unsupportedContents(json: unknown, url: string): Array<[string, string]> {
+  const out: Array<[string, string]> = [];
+  const visit = (tile: { contents?: Array<{ uri?: string }>; children?: unknown[] } | undefined, path: string) => {
+    if (!tile) return;
+    if (tile.contents?.length) {
+      const uris = tile.contents.map((c) => c.uri).join(', ');
+      out.push([url, `tile ${path} has ${tile.contents.length} contents (${uris}); multiple contents are not supported yet, the tile is skipped`]);
+    }
+    (tile.children ?? []).forEach((c, i) => visit(c as never, `${path}/${i}`));
+  };
+  visit((json as { root?: never }).root, 'root');
+  return out;
 }

@@ -1,0 +1,74 @@
+import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { ensureBuilt } from '../../src/cli/ensure-build';
+import { imageToPng, openHarness, type HarnessSession } from '../../src/cli/harness-driver';
+import { defaultDataDir } from '../../src/cli/serve-options';
+import { compareWithGolden } from '../support/golden';
+
+// The CesiumGS 3D Tiles samples streamed through loaders.gl and drawn by the tiles layer, and
+// broken tilesets that must be reported by URL and reason while the renderer keeps going.
+
+const W = 256;
+const H = 160;
+const samples = path.join(defaultDataDir()!, '3d-tiles-samples');
+let fixtures: string;
+let harness: HarnessSession;
+
+beforeAll(async () => {
+  fixtures = mkdtempSync(path.join(os.tmpdir(), 'wf-tiles-'));
+  // A corrupted GLB: the BoundingBoxTests tileset with its content overwritten by garbage.
+  cpSync(path.join(samples, '1.1/BoundingBoxTests/0_0_2-1_1_4'), path.join(fixtures, 'corrupt'), { recursive: true });
+  const glb = path.join(fixtures, 'corrupt', '0_0_2-1_1_4.glb');
+  const bytes = readFileSync(glb);
+  bytes.fill(0x5a, 12, bytes.length); // keep the 12-byte GLB header, scramble the chunks
+  writeFileSync(glb, bytes);
+  writeFileSync(path.join(fixtures, 'invalid.json'), '{ "asset": { "version": "1.1" }, "root": ');
+  harness = await openHarness({ dist: ensureBuilt(), mounts: { '/fixtures/': fixtures } });
+});
+
+afterAll(async () => {
+  await harness?.close();
+  if (fixtures) rmSync(fixtures, { recursive: true, force: true });
+});
+
+async function render(params: Record<string, string>) {
+  return harness.call('render', { scene: 'tiles-sample', params, width: W, height: H });
+}
+
+describe('3D Tiles samples', () => {
+  test.each(['dragon', 'implicit', 'bbox'])('%s matches its golden', async (sample) => {
+    const img = await render({ sample });
+    expect(img.errors).toEqual([]);
+    const r = compareWithGolden(`tiles-${sample}`, imageToPng(img));
+    expect(r.ok, r.message).toBe(true);
+  });
+
+  test('TilesetWithDiscreteLOD close up: the missing dragon_high.b3dm is an error, the medium level shows', async () => {
+    const img = await render({ sample: 'dragon', range: '450' });
+    expect(img.errors.some((e) => /dragon_high\.b3dm/.test(e) && /404/.test(e)), img.errors.join('\n')).toBe(true);
+    const r = compareWithGolden('tiles-dragon-near', imageToPng(img));
+    expect(r.ok, r.message).toBe(true);
+  });
+
+  test('MultipleContents: the unsupported tile is named with its contents', async () => {
+    const img = await render({ sample: 'multiple' });
+    expect(img.errors.join('\n')).toMatch(/MultipleContents\/tileset\.json.*2 contents \(planeTriangles\.glb, planePoints\.glb\)/);
+  });
+});
+
+describe('bad tilesets are reported, and the renderer carries on', () => {
+  test('a 404 tileset, a corrupted GLB and an invalid tileset.json each name their URL and reason', async () => {
+    const missing = await render({ sample: 'bbox', url: '/fixtures/nope/tileset.json' });
+    expect(missing.errors.join('\n')).toMatch(/\/fixtures\/nope\/tileset\.json.*(404|Not Found)/);
+    const corrupt = await render({ sample: 'bbox', url: '/fixtures/corrupt/tileset.json' });
+    expect(corrupt.errors.join('\n')).toMatch(/\/fixtures\/corrupt\/0_0_2-1_1_4\.glb/);
+    const invalid = await render({ sample: 'bbox', url: '/fixtures/invalid.json' });
+    expect(invalid.errors.join('\n')).toMatch(/\/fixtures\/invalid\.json.*could not be loaded/);
+    // The same page renders a good tileset afterwards.
+    const good = await render({ sample: 'bbox' });
+    expect(good.errors).toEqual([]);
+    expect(compareWithGolden('tiles-bbox', imageToPng(good)).ok).toBe(true);
+  });
+});
