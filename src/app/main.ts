@@ -4,7 +4,7 @@ import type { Renderer } from '../engine/renderer';
 import { TONEMAPS, type Tonemap } from '../engine/present/tonemap';
 import { SCENES } from '../scenes/index';
 import { createSceneRenderer } from '../scenes/mount';
-import { formatStats } from './stats-text';
+import { formatLayerStats, formatStats } from './stats-text';
 import { showNoWebGPU } from './no-webgpu';
 
 // The viewer: a full-window canvas, a control panel and live stats, over the public API only.
@@ -20,9 +20,13 @@ const probe: Probe = { ready: false, framesDrawn: 0, stats: null };
 
 const DEFAULT_SCENE = 'globe';
 const query = new URLSearchParams(location.search);
-const sceneName = query.get('scene') && SCENES[query.get('scene')!] ? query.get('scene')! : DEFAULT_SCENE;
+// ?tiles=<url> opens any 3D Tiles tileset; ?key= alone opens Google Photorealistic 3D Tiles.
+const implied = query.has('tiles') ? 'tiles-sample' : query.has('key') ? 'google' : DEFAULT_SCENE;
+const sceneName = query.get('scene') && SCENES[query.get('scene')!] ? query.get('scene')! : implied;
+if (query.has('tiles')) query.set('url', query.get('tiles')!);
 const statusEl = document.getElementById('status')!;
 const statsEl = document.getElementById('stats')!;
+const creditsEl = document.getElementById('credits')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
 
 function setStatus(text: string): void {
@@ -43,7 +47,9 @@ async function main(): Promise<void> {
     return;
   }
   probe.renderer = renderer;
-  const errors: string[] = [];
+  // Errors raised while the scene was built (a missing key, a tileset that failed) come first.
+  const errors: string[] = renderer.errors.map((e) => `${e.source}: ${e.message}`);
+  setStatus(errors.slice(-5).join('\n'));
   renderer.events.on('error', (e) => {
     errors.push(`${e.source}: ${e.message}`);
     setStatus(errors.slice(-5).join('\n'));
@@ -54,7 +60,9 @@ async function main(): Promise<void> {
     const s = renderer.stats;
     probe.framesDrawn = s.frames;
     probe.stats = s;
-    statsEl.textContent = formatStats(s, renderer.adapterLabel, renderer.size);
+    statsEl.textContent = [formatStats(s, renderer.adapterLabel, renderer.size), ...formatLayerStats(renderer.layers)].join('\n');
+    const credits = renderer.credits;
+    creditsEl.textContent = credits.join(' · ');
   };
   renderer.events.on('frame', () => {
     showStats();

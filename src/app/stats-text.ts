@@ -11,3 +11,26 @@ export function formatStats(s: FrameStats, adapter: string, size: { width: numbe
     adapter,
   ].join('\n');
 }
+
+interface TilesStats {
+  selected: number;
+  drawn: number;
+  uploaded: number;
+  gpuBytes: number;
+  uploads: number;
+  uploadMs: number;
+}
+
+const mb = (b: number) => `${(b / 2 ** 20).toFixed(1)} MB`;
+
+/** One line per layer that reports tile statistics. */
+export function formatLayerStats(layers: ReadonlyArray<{ id: string; stats?: unknown; busy?(): boolean }>): string[] {
+  const out: string[] = [];
+  for (const l of layers) {
+    const s = l.stats as Partial<TilesStats> | undefined;
+    if (!s || s.selected === undefined) continue;
+    const loading = l.busy?.() ? ' · loading…' : '';
+    out.push(`${l.id}: ${s.selected} selected · ${s.uploaded} cached · draws ${s.drawn} · ${mb(s.gpuBytes ?? 0)} · built ${s.uploads} in ${(s.uploadMs ?? 0).toFixed(0)} ms${loading}`);
+  }
+  return out;
+}

@@ -30,6 +30,8 @@ export interface Layer {
   attach(ctx: LayerContext): void;
   /** Optional extra clean-up; GPU objects in ctx.resources and hooks are released for it. */
   detach?(): void;
+  /** Credits the screen must show for what this layer draws now (data attributions). */
+  credits?(): string[];
   /** True while the layer still has work in flight (data loading, uploads) that will change the picture. */
   busy?(): boolean;
 }

@@ -3,6 +3,7 @@ import {
   cameraFromGlobeView, cameraFromLookAt, createCameraMatrices,
   type CameraMatrices, type GlobeView, type LookAtView,
 } from '../core/camera';
+import { redactSecrets } from '../core/redact';
 import { Emitter } from './events';
 import { FrameGraph, type PassName, type PassHook } from './frame/frame-graph';
 import { frameMatrixHelpers, type FrameInfo } from './frame/frame-info';
@@ -234,6 +235,11 @@ export class Renderer {
     await this.#gpu?.acquired.device.queue.onSubmittedWorkDone();
   }
 
+  /** Every credit the layers ask the screen to show now, de-duplicated, in layer order. */
+  get credits(): string[] {
+    return [...new Set(this.layers.flatMap((l) => l.credits?.() ?? []))];
+  }
+
   /** True while some layer still loads or uploads something that will change the picture. */
   get busy(): boolean {
     return this.layers.some((l) => l.busy?.() ?? false);
@@ -424,7 +430,7 @@ export class Renderer {
   }
 
   #reportError(source: string, err: unknown): void {
-    const message = err instanceof Error ? err.message : String(err);
+    const message = redactSecrets(err instanceof Error ? err.message : String(err));
     this.#errors.push({ source, message });
     if (this.#errors.length > 100) this.#errors.shift();
     this.events.emit('error', { source, message });

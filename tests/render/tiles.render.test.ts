@@ -1,4 +1,6 @@
 import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import http from 'node:http';
+import type { AddressInfo } from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
@@ -70,5 +72,32 @@ describe('bad tilesets are reported, and the renderer carries on', () => {
     const good = await render({ sample: 'bbox' });
     expect(good.errors).toEqual([]);
     expect(compareWithGolden('tiles-bbox', imageToPng(good)).ok).toBe(true);
+  });
+});
+
+describe('Google Photorealistic 3D Tiles', () => {
+  test('without a key: a readable message, never a black screen', async () => {
+    const img = await harness.call('render', { scene: 'google', width: 64, height: 40 });
+    expect(img.errors.join('\n')).toMatch(/need a Google Maps Platform API key/);
+  });
+
+  test('a refused API is reported with its reason, and the key never appears', async () => {
+    // A real HTTP server standing in for the Map Tiles API, refusing like it does.
+    const server = http.createServer((req, res) => {
+      res.writeHead(403, { 'content-type': 'application/json', 'access-control-allow-origin': '*' });
+      res.end(JSON.stringify({ error: { code: 403, message: 'Map Tiles API has not been used in project 123 before or it is disabled.' } }));
+    });
+    await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
+    const port = (server.address() as AddressInfo).port;
+    try {
+      const key = 'AIzaSyTEST-secret-key_0123456789';
+      const img = await harness.call('render', { scene: 'google', params: { key, url: `http://127.0.0.1:${port}/v1/3dtiles/root.json` }, width: 64, height: 40 });
+      const text = img.errors.join('\n');
+      expect(text).toMatch(/403/);
+      expect(text).not.toContain(key);
+      expect(harness.errors.join('\n')).not.toContain(key);
+    } finally {
+      server.close();
+    }
   });
 });

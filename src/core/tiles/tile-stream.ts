@@ -11,6 +11,8 @@ export interface TileRecord {
   geometry: TileGeometry | null;
   centre: [number, number, number];
   radius: number;
+  /** Data attribution the tile's content carries (glTF asset.copyright), if any. */
+  attribution: string | null;
 }
 
 export interface TileStreamListener {
@@ -32,4 +34,6 @@ export interface TileStream {
   /** Bytes counted against the source's memory budget. */
   readonly memoryBytes: number;
   listen(l: TileStreamListener): () => void;
+  /** Attributions of the tiles selected now, most frequent first (what the screen must credit). */
+  attributions(): string[];
 }

@@ -129,6 +129,10 @@ export class TilesLayer implements Layer {
     ctx.hook('scene', (pass, frame) => this.#draw(pass, frame));
   }
 
+  credits(): string[] {
+    return this.#stream?.attributions() ?? [];
+  }
+
   busy(): boolean {
     const s = this.#stream;
     if (!s) return this.#streamError === undefined;

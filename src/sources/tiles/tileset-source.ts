@@ -6,6 +6,7 @@ import type { CameraMatrices } from '../../core/camera';
 import { horizonFactor } from '../../core/lod/horizon-sse';
 import { maxScale, screenSpaceError, type SseView } from '../../core/lod/screen-space-error';
 import type { TileRecord, TileStream, TileStreamListener } from '../../core/tiles/tile-stream';
+import { redactSecrets } from '../../core/redact';
 import { ecefToGeodetic } from '../../core/wgs84';
 import { geometryFromContent, type DecodedTileContent } from './gltf-geometry';
 import { setTileHooks } from './tile-hooks';
@@ -70,6 +71,13 @@ export class TilesetSource implements TileStream {
       onTileError: (t: Tile3D, message: string) => this.#fail(tileUrl(t as LoadersTile) ?? url, message),
     } as never);
     this.#openIssues.push(...unsupportedContents(json, url));
+    // loaders.gl logs failed tiles with their full URL (keys included) to the console; report
+    // them through our error path only, redacted.
+    const ts = this.#tileset as unknown as { _onTileLoadError(t: Tile3D, e: Error): void; stats: { get(n: string): { incrementCount(): void } } };
+    ts._onTileLoadError = (t: Tile3D, e: Error) => {
+      ts.stats.get('Failed Tile Loads').incrementCount();
+      this.#fail(tileUrl(t as LoadersTile) ?? url, e?.message ?? String(e));
+    };
     setTileHooks(this.#tileset, {
       priority: (t, base) => this.#priority(t as LoadersTile, base),
       screenSpaceError: (t, useParent) => this.#sse(t as LoadersTile, useParent),
@@ -87,7 +95,7 @@ export class TilesetSource implements TileStream {
     try {
       json = await load(url, Tiles3DLoader, loadOptions as never);
     } catch (err) {
-      throw new Error(`tileset ${url} could not be loaded: ${(err as Error).message}`);
+      throw new Error(redactSecrets(`tileset ${url} could not be loaded: ${(err as Error).message}`));
     }
     const source = new TilesetSource(json, url, opts, loadOptions);
     await (source.#tileset as unknown as { tilesetInitializationPromise: Promise<void> }).tilesetInitializationPromise;
@@ -98,6 +106,15 @@ export class TilesetSource implements TileStream {
     this.#listeners.add(l);
     for (const [url, message] of this.#openIssues) l.error?.(url, message);
     return () => this.#listeners.delete(l);
+  }
+
+  attributions(): string[] {
+    const count = new Map<string, number>();
+    for (const r of this.selected) {
+      // Google's tiles list several providers separated by ';'.
+      for (const a of (r.attribution ?? '').split(';').map((x) => x.trim()).filter(Boolean)) count.set(a, (count.get(a) ?? 0) + 1);
+    }
+    return [...count.entries()].sort((a, b) => b[1] - a[1]).map(([a]) => a);
   }
 
   get tileset(): Tileset3D {
@@ -180,7 +197,8 @@ export class TilesetSource implements TileStream {
     const centre: [number, number, number] = [c[0], c[1], c[2]];
     try {
       const geometry = geometryFromContent(t.content, centre);
-      const record: TileRecord = { id: t.id, geometry, centre, radius: geometry.radius };
+      const copyright = (t.content.gltf as { asset?: { copyright?: string } } | undefined)?.asset?.copyright;
+      const record: TileRecord = { id: t.id, geometry, centre, radius: geometry.radius, attribution: copyright?.trim() || null };
       this.#records.set(t.id, record);
       this.#counts.completed++;
       for (const l of this.#listeners) l.loaded?.(record);
@@ -197,7 +215,9 @@ export class TilesetSource implements TileStream {
 
   #fail(url: string, message: string): void {
     this.#counts.failed++;
-    for (const l of this.#listeners) l.error?.(url, message);
+    const u = redactSecrets(url);
+    const m = redactSecrets(message);
+    for (const l of this.#listeners) l.error?.(u, m);
   }
 
   destroy(): void {
