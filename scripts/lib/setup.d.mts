@@ -15,3 +15,4 @@ export declare function depsOutOfDate(): string | null;
 export declare function ensureDeps(): Promise<void>;
 export declare function build(): Promise<void>;
 export declare function ensureChromium(): Promise<void>;
+export declare function ensureDemoTiles(): Promise<void>;

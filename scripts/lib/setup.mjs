@@ -93,8 +93,17 @@ export async function ensureDeps() {
   }
 }
 
+/** Generates the Helsinki demo tileset (the default scene) when it is missing. */
+export async function ensureDemoTiles() {
+  if (existsSync(path.join(repoRoot, 'assets', 'generated', 'helsinki-tiles', 'tileset.json'))) return;
+  say('the Helsinki demo tileset is missing: building it (npm run build:demo-tiles)');
+  const code = await run('npm', ['run', '--silent', 'build:demo-tiles']);
+  if (code !== 0) throw new StepError(`npm run build:demo-tiles failed (exit ${code})`, code);
+}
+
 /** Builds the viewer into dist/ with `npx vite build`. */
 export async function build() {
+  await ensureDemoTiles();
   // The viewer and the harness (dist/), then the library bundle (dist-lib/).
   for (const args of [['vite', 'build'], ['vite', 'build', '-c', 'vite.lib.config.ts']]) {
     const code = await run('npx', args);

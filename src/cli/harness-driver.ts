@@ -5,7 +5,7 @@ import type { Browser, Page } from 'playwright-core';
 import type { Harness, HarnessImage } from '../app/harness';
 import { collectPageErrors, launchChromium } from './chromium';
 import { startServer, type RunningServer } from './serve';
-import { defaultDataDir, findRepoRoot } from './serve-options';
+import { defaultDataDir, demoTilesDir, findRepoRoot } from './serve-options';
 
 // Node side of the render harness: serves the built app, opens harness.html in headless
 // Chromium and calls the page's functions. Used by `npm run render`, `npm run bench` and tests.
@@ -22,7 +22,7 @@ export async function openHarness(opts: { dist?: string; browser?: Browser; moun
   const dist = opts.dist ?? path.join(findRepoRoot(), 'dist');
   if (!existsSync(path.join(dist, 'harness.html'))) throw new Error(`${dist}/harness.html is missing: run the build first (npm run build)`);
   const data = defaultDataDir();
-  const server: RunningServer = await startServer({ root: dist, port: 0, mounts: { ...(data ? { '/data/': data } : {}), ...opts.mounts } });
+  const server: RunningServer = await startServer({ root: dist, port: 0, mounts: { '/demo-tiles/': demoTilesDir(), ...(data ? { '/data/': data } : {}), ...opts.mounts } });
   const ownBrowser = !opts.browser;
   const browser = opts.browser ?? (await launchChromium());
   const page = await browser.newPage();

@@ -30,6 +30,11 @@ function isDir(p: string): boolean {
 }
 
 /** The developer data folder (`../shared/data` next to the repo), or null when absent. */
+/** The generated demo tilesets (npm run build:demo-tiles), served under /demo-tiles/. */
+export function demoTilesDir(repoRoot: string = findRepoRoot()): string {
+  return path.resolve(repoRoot, 'assets', 'generated');
+}
+
 export function defaultDataDir(repoRoot: string = findRepoRoot()): string | null {
   const dir = path.resolve(repoRoot, '..', 'shared', 'data');
   return isDir(dir) ? dir : null;
@@ -71,7 +76,7 @@ export function parseServeArgs(
   }
   const root = flags.root ? path.resolve(cwd, flags.root) : path.join(repoRoot, 'dist');
   const data = flags.data ? path.resolve(cwd, flags.data) : defaultDataDir(repoRoot);
-  const mounts: Record<string, string> = {};
+  const mounts: Record<string, string> = { '/demo-tiles/': demoTilesDir(repoRoot) };
   if (data) mounts['/data/'] = data;
   let port = DEFAULT_PORT;
   if (env.PORT !== undefined && env.PORT !== '') port = parsePort(env.PORT, 'PORT');

@@ -22,8 +22,7 @@ export interface TilesLayerOptions {
 }
 
 interface GpuPrimitive {
-  topology: TilePrimitive['topology'];
-  doubleSided: boolean;
+  pipeline: GPURenderPipeline;
   vertices: GPUBuffer;
   vertexCount: number;
   indices: GPUBuffer | null;
@@ -264,8 +263,7 @@ export class TilesLayer implements Layer {
       owned.push({ destroy: () => resources.release(material) });
       device.queue.writeBuffer(material, 0, new Float32Array([...p.baseColor, p.texture ? 1 : 0, p.topology === 'triangle-list' ? 0 : 1, 0, 0]));
       primitives.push({
-        topology: p.topology,
-        doubleSided: p.doubleSided,
+        pipeline: this.#pipeline(p.topology, p.doubleSided),
         vertices,
         vertexCount: il.vertexCount,
         indices,
@@ -354,19 +352,22 @@ export class TilesLayer implements Layer {
       frame.clipFromCentre(c, this.#table.scratch, visible.length * 16);
       visible.push(t);
     }
-    this.stats = { ...this.stats, selected: this.#stream?.selected.length ?? 0, drawn: visible.length, uploaded: this.#tiles.size, gpuBytes };
+    this.stats.selected = this.#stream?.selected.length ?? 0;
+    this.stats.drawn = visible.length;
+    this.stats.uploaded = this.#tiles.size;
+    this.stats.gpuBytes = gpuBytes;
     if (held) g.ctx.requestRender(); // a held tile must be let go once its time is up
     if (!visible.length) return;
     this.#table.upload(g.ctx.device, g.xforms, visible.length);
     this.#writeLight(frame);
     pass.setBindGroup(0, g.frameGroup);
     let current: GPURenderPipeline | undefined;
-    visible.forEach((t, slot) => {
+    for (let slot = 0; slot < visible.length; slot++) {
+      const t = visible[slot];
       for (const p of t.primitives) {
-        const pipeline = this.#pipeline(p.topology, p.doubleSided);
-        if (pipeline !== current) {
-          pass.setPipeline(pipeline);
-          current = pipeline;
+        if (p.pipeline !== current) {
+          pass.setPipeline(p.pipeline);
+          current = p.pipeline;
         }
         pass.setBindGroup(1, p.group);
         pass.setVertexBuffer(0, p.vertices);
@@ -378,6 +379,6 @@ export class TilesLayer implements Layer {
         }
       }
       this.#stream?.markDrawn(t.record.id);
-    });
+    }
   }
 }

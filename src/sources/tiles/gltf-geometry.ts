@@ -101,7 +101,10 @@ function components(acc: Accessor | ArrayLike<number> | undefined, size: number)
   const comps = a.components ?? size;
   // Interleaved accessors arrive as a view over the whole buffer view: step by the stride.
   const elem = a.bytesPerElement ? a.bytesPerElement / comps : ((value as { BYTES_PER_ELEMENT?: number }).BYTES_PER_ELEMENT ?? 4);
-  const stride = a.bufferView?.byteStride ? a.bufferView.byteStride / elem : comps;
+  let stride = a.bufferView?.byteStride ? a.bufferView.byteStride / elem : comps;
+  // loaders.gl 4.x de-interleaves into a packed copy but keeps bufferView.byteStride: a value
+  // too short for the stride yet exactly `count` elements long is packed.
+  if (value.length < (count - 1) * stride + comps && value.length >= count * comps) stride = comps;
   const scale = a.normalized && a.componentType ? 1 / NORMALIZE[a.componentType] : 1;
   if (value.length < (count - 1) * stride + comps) return null;
   return (i, k) => (k < comps ? value[i * stride + k] * scale : k === 3 ? 1 : 0);
