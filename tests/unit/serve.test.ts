@@ -254,12 +254,13 @@ describe('serve CLI options', () => {
     expect(o.root).toBe(path.join(repo, 'dist'));
     expect(o.host).toBe('127.0.0.1');
     expect(o.port).toBe(5173);
-    expect(o.mounts).toEqual({}); // <base>/shared/data does not exist
+    // <base>/shared/data does not exist; the generated demo tilesets are always mounted.
+    expect(o.mounts).toEqual({ '/demo-tiles/': path.join(repo, 'assets', 'generated') });
   });
 
   it('parses --root --data --host --port and PORT', () => {
     const o = parseServeArgs(['--root', 'out', '--data=/d', '--host', '0.0.0.0'], { PORT: '8080' }, '/w', '/repo');
-    expect(o).toEqual({ root: '/w/out', mounts: { '/data/': '/d' }, host: '0.0.0.0', port: 8080 });
+    expect(o).toEqual({ root: '/w/out', mounts: { '/demo-tiles/': '/repo/assets/generated', '/data/': '/d' }, host: '0.0.0.0', port: 8080 });
     expect(parseServeArgs(['--port', '9000'], { PORT: '8080' }, '/w', '/repo').port).toBe(9000);
     expect(() => parseServeArgs(['--bogus'], {}, '/w', '/repo')).toThrow(/unknown argument/);
     expect(() => parseServeArgs(['--port', 'x'], {}, '/w', '/repo')).toThrow(/port/);
