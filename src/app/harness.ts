@@ -42,14 +42,14 @@ function errorsOf(r: Renderer): string[] {
   return r.errors.map((e) => `${e.source}: ${e.message}`);
 }
 
-async function render(req: HarnessRenderRequest): Promise<HarnessImage & { errors: string[] }> {
+async function render(req: HarnessRenderRequest): Promise<HarnessImage & { errors: string[]; credits: string[] }> {
   const r = await createSceneRenderer({ width: req.width, height: req.height }, req.scene, req.params, overrides(req));
   try {
     const settled = await r.settle(req.settleMs ?? 30_000);
     const px = await r.readPixels();
     const errors = errorsOf(r);
     if (!settled) errors.push('harness: the view did not settle (data still loading)');
-    return { width: px.width, height: px.height, rgba: toBase64(px.data), errors };
+    return { width: px.width, height: px.height, rgba: toBase64(px.data), errors, credits: r.credits };
   } finally {
     r.dispose();
   }

@@ -18,7 +18,7 @@ interface Probe {
 const probe: Probe = { ready: false, framesDrawn: 0, stats: null };
 (window as unknown as { __worldframe: Probe }).__worldframe = probe;
 
-const DEFAULT_SCENE = 'globe';
+const DEFAULT_SCENE = 'helsinki';
 const query = new URLSearchParams(location.search);
 // ?tiles=<url> opens any 3D Tiles tileset; ?key= alone opens Google Photorealistic 3D Tiles.
 const implied = query.has('tiles') ? 'tiles-sample' : query.has('key') ? 'google' : DEFAULT_SCENE;

@@ -101,3 +101,13 @@ describe('Google Photorealistic 3D Tiles', () => {
     }
   });
 });
+
+describe('Helsinki, the default scene (OpenStreetMap, generated offline)', () => {
+  test.each(['street', 'drone', 'orbit'])('%s view matches its golden and credits OpenStreetMap', async (view) => {
+    const img = await harness.call('render', { scene: 'helsinki', params: { view }, width: W, height: H, settleMs: 120_000 });
+    expect(img.errors).toEqual([]);
+    if (view !== 'orbit') expect(img.credits).toContain('© OpenStreetMap contributors');
+    const r = compareWithGolden(`helsinki-${view}`, imageToPng(img));
+    expect(r.ok, r.message).toBe(true);
+  });
+});
