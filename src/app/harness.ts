@@ -106,10 +106,12 @@ async function deviceLoss(req: HarnessRenderRequest) {
   r.events.on('device-lost', (e) => events.push(`lost:${e.reason}`));
   const restored = new Promise<void>((resolve) => r.events.on('device-restored', () => (events.push('restored'), resolve())));
   try {
+    await r.settle(req.settleMs ?? 30_000);
     const before = await r.readPixels();
     const generationBefore = r.generation;
     r.forceDeviceLoss();
     await Promise.race([restored, new Promise((_, rej) => setTimeout(() => rej(new Error('no device-restored within 20 s')), 20_000))]);
+    await r.settle(req.settleMs ?? 30_000);
     const after = await r.readPixels();
     return {
       events,

@@ -60,6 +60,17 @@ describe('3D Tiles samples', () => {
   });
 });
 
+describe('device loss with streamed tiles', () => {
+  test('after device.destroy() every tile is fetched and uploaded again, and the view matches its golden', async () => {
+    const r = await harness.call('deviceLoss', { scene: 'tiles-sample', params: { sample: 'bbox' }, width: W, height: H });
+    expect(r.events).toContain('restored');
+    const before = compareWithGolden('tiles-bbox', imageToPng(r.before));
+    expect(before.ok, before.message).toBe(true);
+    const after = compareWithGolden('tiles-bbox', imageToPng(r.after));
+    expect(after.ok, `after recovery: ${after.message}`).toBe(true);
+  });
+});
+
 describe('bad tilesets are reported, and the renderer carries on', () => {
   test('a 404 tileset, a corrupted GLB and an invalid tileset.json each name their URL and reason', async () => {
     const missing = await render({ sample: 'bbox', url: '/fixtures/nope/tileset.json' });

@@ -34,6 +34,8 @@ export interface TileStream {
   /** Bytes counted against the source's memory budget. */
   readonly memoryBytes: number;
   listen(l: TileStreamListener): () => void;
+  /** Drops every tile and fetches them again (the layer lost its GPU copies). */
+  reload?(): void;
   /** Attributions of the tiles selected now, most frequent first (what the screen must credit). */
   attributions(): string[];
 }

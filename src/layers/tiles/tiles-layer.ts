@@ -51,6 +51,7 @@ export class TilesLayer implements Layer {
   readonly #planes = new Float64Array(24);
   readonly #visible: GpuTile[] = [];
   #unlisten: (() => void) | undefined;
+  #attachedBefore = false;
   readonly #light = new Float32Array(8);
   #gpu:
     | {
@@ -124,6 +125,9 @@ export class TilesLayer implements Layer {
     };
     if (this.#stream) this.#listen(ctx);
     if (this.#streamError) ctx.reportError(this.#streamError);
+    // Attached again (a device loss): the stream must hand every tile over anew.
+    if (this.#attachedBefore) this.#stream?.reload?.();
+    this.#attachedBefore = true;
     ctx.hook('prepare', (frame) => this.#prepare(frame));
     ctx.hook('scene', (pass, frame) => this.#draw(pass, frame));
   }

@@ -43,21 +43,33 @@ type LoadersTile = Tile3D & {
 };
 
 export class TilesetSource implements TileStream {
-  readonly #tileset: Tileset3D;
+  #tileset!: Tileset3D;
+  readonly #init: { json: unknown; url: string; opts: TilesetSourceOptions; loadOptions: Record<string, unknown> };
   readonly #viewport = new SelectionViewport();
   readonly #records = new Map<string, TileRecord>();
   readonly #opts: Required<Pick<TilesetSourceOptions, 'horizonDensity' | 'horizonFactor'>>;
   readonly #listeners = new Set<TileStreamListener>();
+  readonly #failed = new Set<string>();
   /** Problems found in the tileset itself, told to every listener when it joins. */
   readonly #openIssues: Array<[string, string]> = [];
   #viewDir = [0, 0, -1];
   #eye = [0, 0, 0];
   readonly #sseView: SseView = { heightPx: 1, fovY: 1, horizonDensity: 0, horizonStrength: 0 };
-  #counts = { completed: 0, failed: 0, unloaded: 0 };
+  /** Every request ends as exactly one of completed, cancelled or failed; `inFlight` are the rest. */
+  #counts = { requested: 0, completed: 0, cancelled: 0, failed: 0, inFlight: 0, unloaded: 0 };
+  #peakMemoryBytes = 0;
   selected: TileRecord[] = [];
 
   private constructor(json: unknown, url: string, opts: TilesetSourceOptions, loadOptions: Record<string, unknown>) {
     this.#opts = { horizonDensity: opts.horizonDensity ?? 2.0e-4, horizonFactor: opts.horizonFactor ?? 24 };
+    this.#init = { json, url, opts, loadOptions };
+    this.#openIssues.push(...unsupportedContents(json, url));
+    this.#create();
+  }
+
+  /** Builds loaders.gl's tileset (again after reload()). */
+  #create(): void {
+    const { json, url, opts, loadOptions } = this.#init;
     this.#tileset = new Tileset3D(json as never, {
       maxRequests: opts.maxRequests ?? 16,
       maximumMemoryUsage: (opts.memoryBudgetBytes ?? 256 * 2 ** 20) / 2 ** 20,
@@ -70,13 +82,29 @@ export class TilesetSource implements TileStream {
       onTileUnload: (t: Tile3D) => this.#onUnload(t as LoadersTile),
       onTileError: (t: Tile3D, message: string) => this.#fail(tileUrl(t as LoadersTile) ?? url, message),
     } as never);
-    this.#openIssues.push(...unsupportedContents(json, url));
     // loaders.gl logs failed tiles with their full URL (keys included) to the console; report
     // them through our error path only, redacted.
     const ts = this.#tileset as unknown as { _onTileLoadError(t: Tile3D, e: Error): void; stats: { get(n: string): { incrementCount(): void } } };
     ts._onTileLoadError = (t: Tile3D, e: Error) => {
       ts.stats.get('Failed Tile Loads').incrementCount();
+      this.#failed.add(t.id);
       this.#fail(tileUrl(t as LoadersTile) ?? url, e?.message ?? String(e));
+    };
+    // Account for every request: loaders.gl resolves a cancelled one with no content and no error.
+    const tsl = this.#tileset as unknown as { _loadTile(t: Tile3D): Promise<void> };
+    const load = tsl._loadTile.bind(tsl);
+    tsl._loadTile = async (t: Tile3D) => {
+      this.#counts.requested++;
+      this.#counts.inFlight++;
+      try {
+        await load(t);
+      } finally {
+        this.#counts.inFlight--;
+        const lt = t as LoadersTile;
+        if (this.#failed.delete(t.id)) this.#counts.failed++;
+        else if (lt.content) this.#counts.completed++;
+        else this.#counts.cancelled++;
+      }
     };
     setTileHooks(this.#tileset, {
       priority: (t, base) => this.#priority(t as LoadersTile, base),
@@ -117,12 +145,29 @@ export class TilesetSource implements TileStream {
     return [...count.entries()].sort((a, b) => b[1] - a[1]).map(([a]) => a);
   }
 
+  /**
+   * Starts over with every tile unloaded, so that all of them are fetched and handed over again
+   * (after a device loss: the GPU copies are gone and the decoded ones were freed on upload).
+   */
+  reload(): void {
+    for (const id of this.#records.keys()) for (const l of this.#listeners) l.unloaded?.(id);
+    this.#records.clear();
+    this.selected.length = 0;
+    (this.#tileset as unknown as { destroy(): void }).destroy();
+    this.#create();
+  }
+
   get tileset(): Tileset3D {
     return this.#tileset;
   }
 
-  get counts(): Readonly<{ completed: number; failed: number; unloaded: number }> {
+  get counts(): Readonly<{ requested: number; completed: number; cancelled: number; failed: number; inFlight: number; unloaded: number }> {
     return this.#counts;
+  }
+
+  /** Highest memoryBytes seen after any update. */
+  get peakMemoryBytes(): number {
+    return this.#peakMemoryBytes;
   }
 
   /** Bytes loaders.gl counts against the budget (our GPU bytes once uploaded). */
@@ -146,6 +191,7 @@ export class TilesetSource implements TileStream {
     this.#sseView.horizonStrength = this.#opts.horizonFactor;
     this.#eye = [camera.eye[0], camera.eye[1], camera.eye[2]];
     ts.doUpdate(this.#viewport.update(camera));
+    this.#peakMemoryBytes = Math.max(this.#peakMemoryBytes, this.memoryBytes);
     this.selected.length = 0;
     for (const t of ts.selectedTiles) {
       const r = this.#records.get(t.id);
@@ -200,9 +246,9 @@ export class TilesetSource implements TileStream {
       const copyright = (t.content.gltf as { asset?: { copyright?: string } } | undefined)?.asset?.copyright;
       const record: TileRecord = { id: t.id, geometry, centre, radius: geometry.radius, attribution: copyright?.trim() || null };
       this.#records.set(t.id, record);
-      this.#counts.completed++;
       for (const l of this.#listeners) l.loaded?.(record);
     } catch (err) {
+      this.#failed.add(t.id);
       this.#fail(tileUrl(t) ?? 'tile', (err as Error).message);
     }
   }
@@ -214,7 +260,6 @@ export class TilesetSource implements TileStream {
   }
 
   #fail(url: string, message: string): void {
-    this.#counts.failed++;
     const u = redactSecrets(url);
     const m = redactSecrets(message);
     for (const l of this.#listeners) l.error?.(u, m);
