@@ -3,6 +3,7 @@ import {
   cameraFromGlobeView, cameraFromLookAt, createCameraMatrices,
   type CameraMatrices, type GlobeView, type LookAtView,
 } from '../core/camera';
+import { type OrbitState, cameraFromOrbit, orbitFromGlobeView } from '../core/globe-camera/index';
 import { redactSecrets } from '../core/redact';
 import { Emitter } from './events';
 import { FrameGraph, type PassName, type PassHook } from './frame/frame-graph';
@@ -21,7 +22,8 @@ import { TONEMAPS, type Tonemap } from './present/tonemap';
 import { FrameStatsTracker, type FrameStats } from './frame/frame-stats';
 
 export type RenderTarget = HTMLCanvasElement | OffscreenCanvas | { width: number; height: number };
-export type CameraSpec = { globe: GlobeView } | { lookAt: LookAtView };
+/** `orbit` is the globe camera's own state (what the pointer controls set); `globe` converts to it. */
+export type CameraSpec = { globe: GlobeView } | { lookAt: LookAtView } | { orbit: OrbitState };
 
 export interface RendererOptions {
   /** Share a device between renderers; otherwise each asks navigator.gpu for its own. */
@@ -273,7 +275,8 @@ export class Renderer {
 
   /** Ground metres per CSS pixel at the looked-at point (for pan speed). */
   metresPerPixel(): number {
-    const range = 'globe' in this.#cameraSpec ? this.#cameraSpec.globe.range : 100;
+    const spec = this.#cameraSpec;
+    const range = 'globe' in spec ? spec.globe.range : 'orbit' in spec ? spec.orbit.range : 100;
     const cssHeight = this.#output.height / (this.#output instanceof CanvasOutput ? this.#pixelRatio : 1);
     return (2 * range * Math.tan((this.#fovY * Math.PI) / 360)) / Math.max(cssHeight, 1);
   }
@@ -281,6 +284,7 @@ export class Renderer {
   #updateCamera(): void {
     const { width, height } = this.#output;
     if ('globe' in this.#cameraSpec) cameraFromGlobeView(this.#cameraSpec.globe, width, height, this.#fovY, this.#camera, this.#nearFar);
+    else if ('orbit' in this.#cameraSpec) cameraFromOrbit(this.#cameraSpec.orbit, width, height, this.#fovY, this.#camera, { nearFar: this.#nearFar });
     else cameraFromLookAt(this.#cameraSpec.lookAt, width, height, this.#fovY, this.#camera, this.#nearFar);
   }
 
@@ -456,9 +460,12 @@ export class Renderer {
     fit();
     if (this.options.controls !== false) {
       attachPointerControls(canvas, this.#instance, {
-        getGlobeView: () => ('globe' in this.#cameraSpec ? this.#cameraSpec.globe : undefined),
-        setGlobeView: (v) => this.setCamera({ globe: v }),
-        metresPerPixel: () => this.metresPerPixel(),
+        getOrbit: () => {
+          const spec = this.#cameraSpec;
+          return 'orbit' in spec ? spec.orbit : 'globe' in spec ? orbitFromGlobeView(spec.globe) : undefined;
+        },
+        setOrbit: (orbit) => this.setCamera({ orbit }),
+        fovY: () => this.#fovY,
       });
     }
   }
