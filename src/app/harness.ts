@@ -2,7 +2,11 @@ import { liveResourceCounts } from '../engine/gpu/resources';
 import { Renderer, type RendererOptions } from '../engine/renderer';
 import type { Tonemap } from '../engine/present/tonemap';
 import { runBenchmark, type BenchResult } from '../scenes/bench-runner';
+import type { GlobeView } from '../core/camera';
+import { median } from '../engine/frame/frame-stats';
+import { TilesLayer } from '../layers/tiles/tiles-layer';
 import { createSceneRenderer } from '../scenes/mount';
+import type { TilesetSource } from '../sources/tiles/tileset-source';
 import type { SceneParams } from '../scenes/scene-types';
 
 // The render harness page: what the render CLI, the render tests and the browser benchmarks
@@ -155,6 +159,67 @@ async function inspect(req: HarnessRenderRequest) {
   }
 }
 
-const harness = { render, inspect, lifecycle, deviceLoss, bench, webgpuInfo, ready: true };
+export interface FlightRequest extends HarnessRenderRequest {
+  /** Key views; the flight interpolates between them (range geometrically). */
+  path: GlobeView[];
+  framesPerLeg: number;
+}
+
+function lerpView(a: GlobeView, b: GlobeView, t: number): GlobeView {
+  const s = t * t * (3 - 2 * t);
+  const mix = (x: number, y: number) => x + (y - x) * s;
+  let dh = b.heading - a.heading;
+  if (dh > 180) dh -= 360;
+  if (dh < -180) dh += 360;
+  return {
+    lat: mix(a.lat, b.lat), lng: mix(a.lng, b.lng), altitude: mix(a.altitude, b.altitude),
+    range: a.range * (b.range / a.range) ** s, heading: a.heading + dh * s, tilt: mix(a.tilt, b.tilt),
+  };
+}
+
+/**
+ * Flies a scripted path through a tiles scene and reports what streaming did: peak cached
+ * bytes against the budget, how every request ended, GPU errors (a tile drawn from a freed
+ * buffer would be one), and frame timings while flying.
+ */
+async function fly(req: FlightRequest) {
+  const t0 = performance.now();
+  const r = await createSceneRenderer({ width: req.width, height: req.height }, req.scene, req.params, overrides(req));
+  try {
+    const tiles = r.layers.find((l): l is TilesLayer => l instanceof TilesLayer);
+    if (!tiles) throw new Error(`scene ${req.scene} has no tiles layer`);
+    r.setCamera({ globe: req.path[0] });
+    const firstSettled = await r.settle(req.settleMs ?? 120_000);
+    const firstFullFrameMs = performance.now() - t0;
+    const stream = tiles.stream as TilesetSource;
+    const wall: number[] = [];
+    const cpu: number[] = [];
+    let maxBytes = 0;
+    for (let leg = 0; leg + 1 < req.path.length; leg++) {
+      for (let f = 1; f <= req.framesPerLeg; f++) {
+        r.setCamera({ globe: lerpView(req.path[leg], req.path[leg + 1], f / req.framesPerLeg) });
+        const s = performance.now();
+        await r.renderNow();
+        wall.push(performance.now() - s);
+        cpu.push(r.lastFrame.cpuMs);
+        maxBytes = Math.max(maxBytes, stream.memoryBytes);
+      }
+    }
+    const endSettled = await r.settle(req.settleMs ?? 120_000);
+    const gpu = r.recentGpuMs(wall.length);
+    return {
+      firstSettled, endSettled, firstFullFrameMs,
+      frames: wall.length,
+      frameMs: median(wall), cpuMs: median(cpu), gpuMs: gpu.length ? median(gpu) : null,
+      maxBytes, peakBytes: stream.peakMemoryBytes, counts: { ...stream.counts },
+      uploads: tiles.stats.uploads, uploadMs: tiles.stats.uploadMs,
+      errors: errorsOf(r), adapter: r.adapterLabel,
+    };
+  } finally {
+    r.dispose();
+  }
+}
+
+const harness = { render, inspect, fly, lifecycle, deviceLoss, bench, webgpuInfo, ready: true };
 export type Harness = typeof harness;
 (window as unknown as { __harness: Harness }).__harness = harness;

@@ -42,11 +42,22 @@ export const helsinkiScene: SceneDefinition = {
   layers: (p) => {
     const url = typeof p.url === 'string' ? p.url : HELSINKI_TILES;
     const absolute = new URL(url, typeof location !== 'undefined' ? location.href : 'http://127.0.0.1/').href;
+    const budget = num(p, 'budget', 256 * 2 ** 20);
+    const maxRequests = num(p, 'maxRequests', 16);
     return [
       // The bare globe with Natural Earth II beyond the city; not drawn near the ground, where
       // its coarse facets would stand out under the tiles.
       new GlobeLayer({ imagery: { baseUrl: NATURAL_EARTH, level: 2 }, minEyeAltitude: 5000 }),
-      new TilesLayer(TilesetSource.open(absolute), { id: 'helsinki' }),
+      new TilesLayer(TilesetSource.open(absolute, { memoryBudgetBytes: budget, maxRequests }), { id: 'helsinki' }),
     ];
   },
 };
+
+/** A scripted flight: street level, up to a drone, across town, high, and down again. */
+export const HELSINKI_FLIGHT = [
+  HELSINKI_VIEWS.street,
+  HELSINKI_VIEWS.drone,
+  { ...CENTRE, lng: CENTRE.lng + 0.012, range: 900, heading: 90, tilt: 55 },
+  { ...CENTRE, lat: CENTRE.lat + 0.004, range: 3000, heading: 30, tilt: 30 },
+  { ...CENTRE, lat: CENTRE.lat - 0.003, lng: CENTRE.lng - 0.006, range: 200, heading: 300, tilt: 70 },
+];

@@ -7,7 +7,7 @@ import { Tile3D } from '@loaders.gl/tiles';
 export interface TileHooks {
   /** Replaces loaders.gl's screen-space error (pixels). */
   screenSpaceError?(tile: Tile3D, useParentLodMetric: boolean): number;
-  /** Refines a live request's priority (lower loads first); the result is kept ≥ 0. */
+  /** Refines a live request's priority (lower loads first); a negative result cancels it. */
   priority?(tile: Tile3D, base: number): number;
 }
 
@@ -28,8 +28,7 @@ function wrapOnce(): void {
   proto._getPriority = function (this: Tile3D) {
     const base = priority.call(this);
     const h = of(this)?.priority;
-    // Never let an adjustment turn a live request into a cancelled one (< 0).
-    return h && base >= 0 ? Math.max(h(this, base), 0) : base;
+    return h && base >= 0 ? h(this, base) : base;
   };
   proto.getScreenSpaceError = function (this: Tile3D, frameState: unknown, useParent: boolean) {
     const h = of(this)?.screenSpaceError;

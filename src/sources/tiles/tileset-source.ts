@@ -5,6 +5,7 @@ import { Matrix4 } from '@math.gl/core';
 import type { CameraMatrices } from '../../core/camera';
 import { horizonFactor } from '../../core/lod/horizon-sse';
 import { maxScale, screenSpaceError, type SseView } from '../../core/lod/screen-space-error';
+import { geometryBytes } from '../../core/tiles/tile-geometry';
 import type { TileRecord, TileStream, TileStreamListener } from '../../core/tiles/tile-stream';
 import { redactSecrets } from '../../core/redact';
 import { ecefToGeodetic } from '../../core/wgs84';
@@ -58,6 +59,12 @@ export class TilesetSource implements TileStream {
   /** Every request ends as exactly one of completed, cancelled or failed; `inFlight` are the rest. */
   #counts = { requested: 0, completed: 0, cancelled: 0, failed: 0, inFlight: 0, unloaded: 0 };
   #peakMemoryBytes = 0;
+  /** Divides every tile's SSE: above 1 the whole view is coarser, to stay inside the budget. */
+  #sseCoarsening = 1;
+  readonly #cooldown = new Map<string, number>();
+  get #budget(): number {
+    return this.#init.opts.memoryBudgetBytes ?? 256 * 2 ** 20;
+  }
   selected: TileRecord[] = [];
 
   private constructor(json: unknown, url: string, opts: TilesetSourceOptions, loadOptions: Record<string, unknown>) {
@@ -72,9 +79,10 @@ export class TilesetSource implements TileStream {
     const { json, url, opts, loadOptions } = this.#init;
     this.#tileset = new Tileset3D(json as never, {
       maxRequests: opts.maxRequests ?? 16,
-      maximumMemoryUsage: (opts.memoryBudgetBytes ?? 256 * 2 ** 20) / 2 ** 20,
+      maximumMemoryUsage: this.#budget / 2 ** 20,
       memoryCacheOverflow: 0,
-      memoryAdjustedScreenSpaceError: true,
+      // Our own budget control (below) replaces loaders.gl's gradual SSE adjustment.
+      memoryAdjustedScreenSpaceError: false,
       maximumScreenSpaceError: opts.maximumScreenSpaceError ?? 16,
       ...(opts.modelMatrix ? { modelMatrix: new Matrix4(Array.from(opts.modelMatrix)) } : {}),
       loadOptions,
@@ -82,6 +90,8 @@ export class TilesetSource implements TileStream {
       onTileUnload: (t: Tile3D) => this.#onUnload(t as LoadersTile),
       onTileError: (t: Tile3D, message: string) => this.#fail(tileUrl(t as LoadersTile) ?? url, message),
     } as never);
+    // The cache trims against this field, not the option of the same name.
+    (this.#tileset as unknown as { maximumMemoryUsage: number }).maximumMemoryUsage = this.#budget / 2 ** 20;
     // loaders.gl logs failed tiles with their full URL (keys included) to the console; report
     // them through our error path only, redacted.
     const ts = this.#tileset as unknown as { _onTileLoadError(t: Tile3D, e: Error): void; stats: { get(n: string): { incrementCount(): void } } };
@@ -104,6 +114,7 @@ export class TilesetSource implements TileStream {
         if (this.#failed.delete(t.id)) this.#counts.failed++;
         else if (lt.content) this.#counts.completed++;
         else this.#counts.cancelled++;
+        if (lt.content) this.#enforceBudget(lt);
       }
     };
     setTileHooks(this.#tileset, {
@@ -192,6 +203,8 @@ export class TilesetSource implements TileStream {
     this.#eye = [camera.eye[0], camera.eye[1], camera.eye[2]];
     ts.doUpdate(this.#viewport.update(camera));
     this.#peakMemoryBytes = Math.max(this.#peakMemoryBytes, this.memoryBytes);
+    // Relax the coarsening while there is room again.
+    if (this.#sseCoarsening > 1 && this.memoryBytes < 0.6 * this.#budget) this.#sseCoarsening = Math.max(1, this.#sseCoarsening / 1.1);
     this.selected.length = 0;
     for (const t of ts.selectedTiles) {
       const r = this.#records.get(t.id);
@@ -210,21 +223,45 @@ export class TilesetSource implements TileStream {
     const r = this.#records.get(id);
     if (r) r.geometry = null;
     const t = (this.#tileset as unknown as { _tiles: Record<string, LoadersTile> })._tiles[id];
-    const ts = this.#tileset as unknown as { gpuMemoryUsageInBytes: number };
     if (t?.content) {
       // Keep the content object (loaders.gl would fetch the tile again without it), drop its arrays.
       for (const k of ['gltf', 'attributes', 'featureTableBinary', 'batchTableBinary', 'batchTableJson']) delete t.content[k];
-      const before = (t as unknown as { gpuMemoryUsageInBytes: number }).gpuMemoryUsageInBytes ?? 0;
-      (t as unknown as { gpuMemoryUsageInBytes: number }).gpuMemoryUsageInBytes = gpuBytes;
-      ts.gpuMemoryUsageInBytes += gpuBytes - before;
+      this.#setTileBytes(t, gpuBytes);
     }
+  }
+
+  #setTileBytes(t: LoadersTile, bytes: number): void {
+    const tt = t as unknown as { gpuMemoryUsageInBytes: number };
+    const ts = this.#tileset as unknown as { gpuMemoryUsageInBytes: number };
+    ts.gpuMemoryUsageInBytes += bytes - (tt.gpuMemoryUsageInBytes ?? 0);
+    tt.gpuMemoryUsageInBytes = bytes;
   }
 
   /** Our SSE: the geometric error scaled by the tile's transform, the horizon term ours. */
   #sse(t: LoadersTile, useParent: boolean): number {
     const tt = t as unknown as { lodMetricValue: number; parent?: { lodMetricValue: number }; computedTransform: ArrayLike<number>; _distanceToCamera: number };
     const error = useParent ? (tt.parent?.lodMetricValue ?? tt.lodMetricValue) : tt.lodMetricValue;
-    return screenSpaceError(error * maxScale(tt.computedTransform), tt._distanceToCamera, this.#sseView);
+    return screenSpaceError(error * maxScale(tt.computedTransform), tt._distanceToCamera, this.#sseView) / this.#sseCoarsening;
+  }
+
+  /**
+   * The budget is a hard limit: after a load, evict tiles not in view; if that is not enough,
+   * drop the tile that just arrived and make the whole view coarser, so the cached bytes never
+   * exceed the budget (the SSE relaxes again in update() once there is room).
+   */
+  #enforceBudget(tile: LoadersTile): void {
+    const ts = this.#tileset as unknown as {
+      _unloadTiles(): void;
+      _cache: { unloadTile(ts: unknown, t: unknown, cb: (ts: { _unloadTile(t: unknown): void }, t: unknown) => void): void };
+    };
+    const note = () => (this.#peakMemoryBytes = Math.max(this.#peakMemoryBytes, this.memoryBytes));
+    if (this.memoryBytes <= this.#budget) return void note();
+    ts._unloadTiles();
+    if (this.memoryBytes <= this.#budget) return void note();
+    ts._cache.unloadTile(ts, tile, (tileset, t) => tileset._unloadTile(t));
+    this.#sseCoarsening = Math.min(this.#sseCoarsening * 1.5, 1e6);
+    this.#cooldown.set(tile.id, performance.now() + 2000);
+    note();
   }
 
   /** Lower loads first: loaders.gl's SSE order, then tiles nearer the screen centre. */
@@ -234,6 +271,12 @@ export class TilesetSource implements TileStream {
     const c = t.boundingVolume.center;
     const dx = c[0] - eye[0], dy = c[1] - eye[1], dz = c[2] - eye[2];
     const cos = (dx * dir[0] + dy * dir[1] + dz * dir[2]) / (Math.hypot(dx, dy, dz) || 1);
+    // A tile just dropped for the budget waits before it is asked for again (cancelled meanwhile).
+    const until = this.#cooldown.get(t.id);
+    if (until !== undefined) {
+      if (performance.now() < until) return -1;
+      this.#cooldown.delete(t.id);
+    }
     return base + Math.max(1 - cos, 0) * 8;
   }
 
@@ -243,6 +286,8 @@ export class TilesetSource implements TileStream {
     const centre: [number, number, number] = [c[0], c[1], c[2]];
     try {
       const geometry = geometryFromContent(t.content, centre);
+      // Count what the tile will take on the GPU (textures decoded, mips) from the start.
+      this.#setTileBytes(t, geometryBytes(geometry));
       const copyright = (t.content.gltf as { asset?: { copyright?: string } } | undefined)?.asset?.copyright;
       const record: TileRecord = { id: t.id, geometry, centre, radius: geometry.radius, attribution: copyright?.trim() || null };
       this.#records.set(t.id, record);
