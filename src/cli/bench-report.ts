@@ -9,6 +9,8 @@ export interface BenchRun {
   runtime: string;
   machine: string;
   results: Array<BenchResult & { scenario: string }>;
+  /** Extra lines under the table (streaming figures and the like). */
+  notes?: string[];
 }
 
 const fmt = (v: number | null) => (v === null ? 'n/a' : v.toFixed(v < 10 ? 2 : 1));
@@ -27,6 +29,7 @@ export function runToMarkdown(run: BenchRun): string {
     '|---|---|---|---|---|---|',
     ...rows,
     '',
+    ...(run.notes?.length ? [...run.notes.map((n) => `- ${n}`), ''] : []),
   ].join('\n');
 }
 

@@ -7,6 +7,7 @@ import { scenariosByName } from './bench-scenarios';
 import { ensureBuilt } from './ensure-build';
 import { openHarness } from './harness-driver';
 import { findRepoRoot } from './serve-options';
+import { HELSINKI_FLIGHT } from '../scenes/helsinki';
 
 // npm run bench [-- --frames 30 --warmup 3 --scenario globe --no-write]
 // Runs the benchmark scenarios in headless Chromium and records medians in BENCHMARKS.md.
@@ -56,12 +57,25 @@ async function main(): Promise<void> {
       results.push({ ...r, scenario: s.name });
       console.log(JSON.stringify({ scenario: s.name, ...r }));
     }
+    const notes: string[] = [];
+    if (!values.scenario?.length || values.scenario.includes('helsinki-flight')) {
+      const f = await session.call('fly', { scene: 'helsinki', params: {}, width: 1280, height: 720, path: HELSINKI_FLIGHT, framesPerLeg: 10, settleMs: 180_000 });
+      results.push({ scenario: 'helsinki-flight', frames: f.frames, frameMs: f.frameMs, cpuMs: f.cpuMs, gpuMs: f.gpuMs, adapter: f.adapter, width: 1280, height: 720 });
+      notes.push(
+        `helsinki-flight: first full-detail street-level frame ${(f.firstFullFrameMs / 1000).toFixed(1)} s after start; ` +
+          `${f.counts.completed} tiles loaded (${f.counts.requested} requests: ${f.counts.cancelled} cancelled, ${f.counts.failed} failed), ` +
+          `${f.uploads} uploaded in ${f.uploadMs.toFixed(0)} ms; peak cached ${(f.peakBytes / 2 ** 20).toFixed(1)} MiB of a 256 MiB budget; ` +
+          `frame/encode/GPU medians above are while flying the ${HELSINKI_FLIGHT.length}-view path (${f.frames} frames).`,
+      );
+      console.log(JSON.stringify({ scenario: 'helsinki-flight', ...f, errors: f.errors.length }));
+    }
     const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
     const run: BenchRun = {
       date,
       runtime: `Chromium ${browser?.version() ?? ''} (headless)`.trim(),
       machine: `${cpu}, ${os.cpus().length} cores, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, ${os.platform()}`,
       results,
+      notes,
     };
     if (!values['no-write']) {
       appendRun(file, run, BENCH_INTRO);
