@@ -3,6 +3,7 @@ import { Renderer, type RendererOptions } from '../engine/renderer';
 import type { Tonemap } from '../engine/present/tonemap';
 import { runBenchmark, type BenchResult } from '../scenes/bench-runner';
 import type { GlobeView } from '../core/camera';
+import { globeViewFromOrbit } from '../core/globe-camera/index';
 import { median } from '../engine/frame/frame-stats';
 import { TilesLayer } from '../layers/tiles/tiles-layer';
 import { createSceneRenderer } from '../scenes/mount';
@@ -220,6 +221,21 @@ async function fly(req: FlightRequest) {
   }
 }
 
-const harness = { render, inspect, fly, lifecycle, deviceLoss, bench, webgpuInfo, ready: true };
+/** flyTo() through the public API: lands exactly on its target; a setCamera() interrupts it. */
+async function flyToCheck(target: GlobeView) {
+  const r = await createSceneRenderer({ width: 64, height: 40 }, 'street', {});
+  try {
+    const landed = await r.flyTo(target, { durationMs: 300 });
+    const cam = r.camera;
+    const final = 'orbit' in cam ? globeViewFromOrbit(cam.orbit) : null;
+    const interrupted = r.flyTo({ ...target, range: target.range * 10 }, { durationMs: 5000 });
+    r.setCamera({ globe: target });
+    return { landed, final, interruptedResult: await interrupted, frames: r.stats.frames };
+  } finally {
+    r.dispose();
+  }
+}
+
+const harness = { render, inspect, fly, flyToCheck, lifecycle, deviceLoss, bench, webgpuInfo, ready: true };
 export type Harness = typeof harness;
 (window as unknown as { __harness: Harness }).__harness = harness;

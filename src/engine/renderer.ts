@@ -4,6 +4,7 @@ import {
   type CameraMatrices, type GlobeView, type LookAtView,
 } from '../core/camera';
 import { type OrbitState, cameraFromOrbit, orbitFromGlobeView } from '../core/globe-camera/index';
+import { CameraFlight } from './camera-flight';
 import { redactSecrets } from '../core/redact';
 import { Emitter } from './events';
 import { FrameGraph, type PassName, type PassHook } from './frame/frame-graph';
@@ -41,6 +42,16 @@ export interface RendererOptions {
   nearFar?: { near: number; far: number };
   /** Pointer controls on a canvas (default true). */
   controls?: boolean;
+}
+
+export interface RendererStats extends FrameStats {
+  adapter: string;
+  gpuTiming: boolean;
+  width: number;
+  height: number;
+  layers: Record<string, unknown>;
+  credits: string[];
+  busy: boolean;
 }
 
 export interface RendererEvents extends Record<string, unknown> {
@@ -163,7 +174,35 @@ export class Renderer {
     return this.#disposed;
   }
 
+  /**
+   * Flies the camera along a smooth arc to a view (GlobeView or orbit state) and resolves when it
+   * lands exactly there; a later setCamera() or flyTo() interrupts it (resolving false).
+   */
+  flyTo(target: GlobeView | OrbitState, opts: { durationMs?: number } = {}): Promise<boolean> {
+    const to = 'lat' in target ? orbitFromGlobeView(target) : target;
+    const from = this.#orbitNow();
+    if (!from || this.#disposed) {
+      this.setCamera({ orbit: to });
+      return Promise.resolve(true);
+    }
+    return this.#flight.start(from, to, (s) => this.#setCameraInternal({ orbit: s }), opts.durationMs);
+  }
+
+  readonly #flight = new CameraFlight(schedule);
+
+  #orbitNow(): OrbitState | undefined {
+    const c = this.#cameraSpec;
+    if ('orbit' in c) return c.orbit;
+    if ('globe' in c) return orbitFromGlobeView(c.globe);
+    return undefined;
+  }
+
   setCamera(spec: CameraSpec): void {
+    this.#flight.cancel();
+    this.#setCameraInternal(spec);
+  }
+
+  #setCameraInternal(spec: CameraSpec): void {
     this.#cameraSpec = spec;
     this.events.emit('camera-change', spec);
     this.requestRender();
@@ -235,6 +274,19 @@ export class Renderer {
   async renderNow(): Promise<void> {
     this.#drawFrame();
     await this.#gpu?.acquired.device.queue.onSubmittedWorkDone();
+  }
+
+  /**
+   * Everything the stats panel shows: frame, CPU encode and GPU times, the adapter, and each
+   * layer's own figures (tiles selected/cached, draws, memory, builds, loading).
+   */
+  getStats(): RendererStats {
+    const layers: Record<string, unknown> = {};
+    for (const l of this.layers) {
+      const s = (l as { stats?: unknown }).stats;
+      if (s) layers[l.id] = { ...(s as object), busy: l.busy?.() ?? false };
+    }
+    return { ...this.#stats.snapshot(), adapter: this.adapterLabel, gpuTiming: this.hasGpuTiming, ...this.size, layers, credits: this.credits, busy: this.busy };
   }
 
   /** Every credit the layers ask the screen to show now, de-duplicated, in layer order. */
@@ -474,6 +526,7 @@ export class Renderer {
   dispose(): void {
     if (this.#disposed) return;
     this.#disposed = true;
+    this.#flight.cancel();
     const gpu = this.#gpu;
     this.#teardownGpu();
     this.#layers.clear();

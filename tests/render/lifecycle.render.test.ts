@@ -11,6 +11,21 @@ afterAll(async () => {
   await harness?.close();
 });
 
+describe('camera flights', () => {
+  test('flyTo lands on its target and a setCamera interrupts a flight', async () => {
+    const target = { lat: 60.1712, lng: 24.9415, altitude: 20, range: 350, heading: 120, tilt: 40 };
+    const r = await harness.call('flyToCheck', target);
+    expect(r.landed).toBe(true);
+    expect(r.final!.lat).toBeCloseTo(target.lat, 9);
+    expect(r.final!.lng).toBeCloseTo(target.lng, 9);
+    expect(r.final!.range).toBeCloseTo(target.range, 6);
+    expect(r.final!.heading).toBeCloseTo(target.heading, 6);
+    expect(r.final!.tilt).toBeCloseTo(target.tilt, 6);
+    expect(r.interruptedResult).toBe(false);
+    expect(r.frames).toBeGreaterThan(3); // the flight was animated, not a jump
+  });
+});
+
 describe('lifecycle', () => {
   test('creating and disposing 20 renderers leaves the live counts at their baseline', async () => {
     const r = await harness.call('lifecycle', 20);

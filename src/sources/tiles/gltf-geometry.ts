@@ -242,6 +242,10 @@ function finish(bounds: Bounds, primitives: TilePrimitive[]): TileGeometry {
 
 /** Canonical geometry of a decoded tile, relative to `centre` (the tile's bounding-volume centre). */
 export function geometryFromContent(content: DecodedTileContent, centre: [number, number, number]): TileGeometry {
+  // Instanced (i3dm) and composite (cmpt) tiles need per-instance and per-inner-tile placement
+  // that is not drawn yet: say so rather than drawing them in the wrong place.
+  if (content.type === 'i3dm') throw new UnsupportedTileContentError('instanced 3D model tiles (i3dm) are not supported yet');
+  if (content.type === 'cmpt') throw new UnsupportedTileContentError('composite tiles (cmpt) are not supported yet');
   const model = content.cartesianModelMatrix ?? IDENTITY;
   const bounds: Bounds = { centre, r2: 0 };
   const primitives: TilePrimitive[] = [];
