@@ -40,7 +40,7 @@ async function render(params: Record<string, string>) {
 }
 
 describe('3D Tiles samples', () => {
-  test.each(['dragon', 'implicit', 'bbox'])('%s matches its golden', async (sample) => {
+  test.each(['dragon', 'implicit', 'multiple', 'bbox'])('%s matches its golden', async (sample) => {
     const img = await render({ sample });
     expect(img.errors).toEqual([]);
     const r = compareWithGolden(`tiles-${sample}`, imageToPng(img));
@@ -54,10 +54,6 @@ describe('3D Tiles samples', () => {
     expect(r.ok, r.message).toBe(true);
   });
 
-  test('MultipleContents: the unsupported tile is named with its contents', async () => {
-    const img = await render({ sample: 'multiple' });
-    expect(img.errors.join('\n')).toMatch(/MultipleContents\/tileset\.json.*2 contents \(planeTriangles\.glb, planePoints\.glb\)/);
-  });
 });
 
 describe('device loss with streamed tiles', () => {

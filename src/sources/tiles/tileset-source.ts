@@ -35,7 +35,9 @@ export interface TilesetSourceOptions {
 }
 
 
-type LoadersTile = Tile3D & {
+type LoadersTile = Omit<Tile3D, 'header' | 'content'> & {
+  id: string;
+  header: { contents?: Array<{ uri: string }> };
   content: (DecodedTileContent & Record<string, unknown>) | null;
   boundingVolume: { center: ArrayLike<number> };
   tileDrawn?: boolean;
@@ -62,6 +64,8 @@ export class TilesetSource implements TileStream {
   /** Divides every tile's SSE: above 1 the whole view is coarser, to stay inside the budget. */
   #sseCoarsening = 1;
   readonly #cooldown = new Map<string, number>();
+  readonly #multi = new Map<string, 'loading' | 'failed' | TileRecord>();
+  #multiBytes = 0;
   get #budget(): number {
     return this.#init.opts.memoryBudgetBytes ?? 256 * 2 ** 20;
   }
@@ -70,7 +74,6 @@ export class TilesetSource implements TileStream {
   private constructor(json: unknown, url: string, opts: TilesetSourceOptions, loadOptions: Record<string, unknown>) {
     this.#opts = { horizonDensity: opts.horizonDensity ?? 2.0e-4, horizonFactor: opts.horizonFactor ?? 24 };
     this.#init = { json, url, opts, loadOptions };
-    this.#openIssues.push(...unsupportedContents(json, url));
     this.#create();
   }
 
@@ -161,8 +164,10 @@ export class TilesetSource implements TileStream {
    * (after a device loss: the GPU copies are gone and the decoded ones were freed on upload).
    */
   reload(): void {
-    for (const id of this.#records.keys()) for (const l of this.#listeners) l.unloaded?.(id);
+    for (const id of [...this.#records.keys(), ...this.#multi.keys()]) for (const l of this.#listeners) l.unloaded?.(id);
     this.#records.clear();
+    this.#multi.clear();
+    this.#multiBytes = 0;
     this.selected.length = 0;
     (this.#tileset as unknown as { destroy(): void }).destroy();
     this.#create();
@@ -183,16 +188,18 @@ export class TilesetSource implements TileStream {
 
   /** Bytes loaders.gl counts against the budget (our GPU bytes once uploaded). */
   get memoryBytes(): number {
-    return (this.#tileset as unknown as { gpuMemoryUsageInBytes: number }).gpuMemoryUsageInBytes;
+    return (this.#tileset as unknown as { gpuMemoryUsageInBytes: number }).gpuMemoryUsageInBytes + this.#multiBytes;
   }
 
   get loading(): number {
-    return (this.#tileset as unknown as { _pendingCount: number })._pendingCount;
+    let multi = 0;
+    for (const v of this.#multi.values()) if (v === 'loading') multi++;
+    return (this.#tileset as unknown as { _pendingCount: number })._pendingCount + multi;
   }
 
   /** Runs one traversal for this camera; `selected` then lists the tiles to draw. */
   update(camera: CameraMatrices): void {
-    const ts = this.#tileset as unknown as { doUpdate(v: unknown): void; selectedTiles: LoadersTile[] };
+    const ts = this.#tileset as unknown as { doUpdate(v: unknown): void; selectedTiles: LoadersTile[]; _emptyTiles: LoadersTile[] };
     const v = camera.view;
     this.#viewDir = [-v[2], -v[6], -v[10]];
     const alt = ecefToGeodetic(camera.eye[0], camera.eye[1], camera.eye[2]).height;
@@ -210,6 +217,8 @@ export class TilesetSource implements TileStream {
       const r = this.#records.get(t.id);
       if (r) this.selected.push(r);
     }
+    // loaders.gl sees a tile with several contents as empty: it lands among the empty tiles.
+    for (const t of ts._emptyTiles ?? []) if (t.header?.contents?.length) this.#selectMultiple(t);
   }
 
   /** Tells loaders.gl a tile reached the screen, so it can let go of the tiles it held back. */
@@ -235,6 +244,52 @@ export class TilesetSource implements TileStream {
     const ts = this.#tileset as unknown as { gpuMemoryUsageInBytes: number };
     ts.gpuMemoryUsageInBytes += bytes - (tt.gpuMemoryUsageInBytes ?? 0);
     tt.gpuMemoryUsageInBytes = bytes;
+  }
+
+  /**
+   * 3D Tiles 1.1 tiles with several contents: loaders.gl treats them as empty, so their
+   * contents are loaded here (each through loaders.gl's tile loader), merged into one record.
+   */
+  #selectMultiple(t: LoadersTile): void {
+    const state = this.#multi.get(t.id);
+    if (state && state !== 'loading' && state !== 'failed') {
+      this.selected.push(state);
+      return;
+    }
+    if (state) return;
+    this.#multi.set(t.id, 'loading');
+    this.#counts.requested++;
+    this.#counts.inFlight++;
+    const ts = this.#tileset as unknown as { basePath: string; getTileUrl(u: string): string };
+    const urls = t.header.contents!.map((c) => ts.getTileUrl(new URL(c.uri, `${ts.basePath}/`).href));
+    const c = t.boundingVolume.center;
+    const centre: [number, number, number] = [c[0], c[1], c[2]];
+    const transform = (t as unknown as { computedTransform: ArrayLike<number> }).computedTransform;
+    Promise.all(urls.map((u) => load(u, Tiles3DLoader, this.#init.loadOptions as never).then((content) => ({ u, content }))))
+      .then((parts) => {
+        const primitives = [];
+        let radius = 0;
+        for (const { content } of parts) {
+          const decoded = content as DecodedTileContent & { rtcCenter?: number[]; gltfUpAxis?: string };
+          const m = new Matrix4(Array.from(transform));
+          if (decoded.rtcCenter) m.translate(decoded.rtcCenter);
+          if ((decoded.gltfUpAxis ?? 'Y') === 'Y') m.rotateX(Math.PI / 2);
+          const g = geometryFromContent({ ...decoded, cartesianModelMatrix: m }, centre);
+          primitives.push(...g.primitives);
+          radius = Math.max(radius, g.radius);
+        }
+        const record: TileRecord = { id: t.id, geometry: { centre, radius, primitives }, centre, radius, attribution: null };
+        this.#multiBytes += geometryBytes(record.geometry!);
+        this.#multi.set(t.id, record);
+        this.#counts.completed++;
+        for (const l of this.#listeners) l.loaded?.(record);
+      })
+      .catch((err: Error) => {
+        this.#multi.set(t.id, 'failed');
+        this.#counts.failed++;
+        this.#fail(urls.join(', '), err.message);
+      })
+      .finally(() => this.#counts.inFlight--);
   }
 
   /** Our SSE: the geometric error scaled by the tile's transform, the horizon term ours. */
@@ -322,17 +377,3 @@ function tileUrl(t: LoadersTile): string | undefined {
   return content ? (ts?.getTileUrl?.(content) ?? content) : undefined;
 }
 
-/** Tiles with 3D Tiles 1.1 multiple contents, which loaders.gl does not load: named, not silent. */
-function unsupportedContents(json: unknown, url: string): Array<[string, string]> {
-  const out: Array<[string, string]> = [];
-  const visit = (tile: { contents?: Array<{ uri?: string }>; children?: unknown[] } | undefined, path: string) => {
-    if (!tile) return;
-    if (tile.contents?.length) {
-      const uris = tile.contents.map((c) => c.uri).join(', ');
-      out.push([url, `tile ${path} has ${tile.contents.length} contents (${uris}); multiple contents are not supported yet, the tile is skipped`]);
-    }
-    (tile.children ?? []).forEach((c, i) => visit(c as never, `${path}/${i}`));
-  };
-  visit((json as { root?: never }).root, 'root');
-  return out;
-}
