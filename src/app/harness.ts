@@ -2,7 +2,7 @@ import { liveResourceCounts } from '../engine/gpu/resources';
 import { Renderer, type RendererOptions } from '../engine/renderer';
 import type { Tonemap } from '../engine/present/tonemap';
 import { runBenchmark, type BenchResult } from '../scenes/bench-runner';
-import type { GlobeView } from '../core/camera';
+import { eyeAltitude, type GlobeView } from '../core/camera';
 import { globeViewFromOrbit } from '../core/globe-camera/index';
 import { median } from '../engine/frame/frame-stats';
 import { TilesLayer } from '../layers/tiles/tiles-layer';
@@ -154,7 +154,7 @@ async function inspect(req: HarnessRenderRequest) {
   try {
     const settled = await r.settle(req.settleMs ?? 30_000);
     const layers = r.layers.map((l) => ({ id: l.id, stats: (l as { stats?: unknown }).stats ?? null, busy: l.busy?.() ?? false }));
-    return { settled, layers, errors: errorsOf(r), frames: r.stats.frames };
+    return { settled, layers, errors: errorsOf(r), frames: r.stats.frames, groundUnderEye: r.groundUnderEye, eyeAltitude: eyeAltitude(r.cameraMatrices) };
   } finally {
     r.dispose();
   }

@@ -4,6 +4,7 @@ import type { Renderer } from '../engine/renderer';
 import { TONEMAPS, type Tonemap } from '../engine/present/tonemap';
 import { SCENES } from '../scenes/index';
 import { createSceneRenderer } from '../scenes/mount';
+import { eyeAltitude } from '../core/camera';
 import { formatLayerStats, formatStats } from './stats-text';
 import { showNoWebGPU } from './no-webgpu';
 
@@ -60,7 +61,7 @@ async function main(): Promise<void> {
     const s = renderer.stats;
     probe.framesDrawn = s.frames;
     probe.stats = s;
-    statsEl.textContent = [formatStats(s, renderer.adapterLabel, renderer.size), ...formatLayerStats(renderer.layers)].join('\n');
+    statsEl.textContent = [formatStats(s, renderer.adapterLabel, renderer.size, eyeAltitude(renderer.cameraMatrices)), ...formatLayerStats(renderer.layers)].join('\n');
     const credits = renderer.credits;
     creditsEl.textContent = credits.join(' · ');
   };

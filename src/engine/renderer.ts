@@ -14,8 +14,10 @@ import { createSceneTarget, releaseSceneTarget, scenePassDescriptor, type SceneT
 import { acquireDevice, adapterLabel, adoptDevice, type AcquiredDevice } from './gpu/device';
 import { GpuTimer } from './gpu/gpu-timer';
 import { MipmapGenerator } from './gpu/mipmaps';
+import { HeightProbe } from './probe/height-probe';
 import { ReadbackBelt, type Pixels } from './gpu/readback';
 import { ResourceRegistry } from './gpu/resources';
+import { fitCanvas } from './canvas/fit-canvas';
 import { attachPointerControls } from './canvas/pointer-controls';
 import type { Layer, LayerContext } from './layer';
 import { PresentPass } from './present/present-pass';
@@ -80,6 +82,7 @@ interface Gpu {
   timer: GpuTimer | undefined;
   readback: ReadbackBelt;
   mipmaps: MipmapGenerator;
+  probe: { probe: HeightProbe; helpers: Pick<FrameInfo, 'clipFromCentre' | 'clipFromLocal'> } | undefined;
   target: SceneTarget | undefined;
 }
 
@@ -336,7 +339,9 @@ export class Renderer {
   #updateCamera(): void {
     const { width, height } = this.#output;
     if ('globe' in this.#cameraSpec) cameraFromGlobeView(this.#cameraSpec.globe, width, height, this.#fovY, this.#camera, this.#nearFar);
-    else if ('orbit' in this.#cameraSpec) cameraFromOrbit(this.#cameraSpec.orbit, width, height, this.#fovY, this.#camera, { nearFar: this.#nearFar });
+    else if ('orbit' in this.#cameraSpec) {
+      cameraFromOrbit(this.#cameraSpec.orbit, width, height, this.#fovY, this.#camera, { nearFar: this.#nearFar, groundHeight: this.groundUnderEye });
+    }
     else cameraFromLookAt(this.#cameraSpec.lookAt, width, height, this.#fovY, this.#camera, this.#nearFar);
   }
 
@@ -382,6 +387,7 @@ export class Renderer {
     gpu.present.record(present, gpu.target.resolvedColor);
     this.#graph.run('overlay', onError, present, frame);
     present.end();
+    const readProbe = this.#recordProbe(gpu, encoder, frame, onError);
     const readTimer = gpu.timer?.resolve(encoder);
     device.queue.submit([encoder.finish()]);
     const cpuMs = performance.now() - t0;
@@ -391,6 +397,25 @@ export class Renderer {
       if (!this.#disposed) this.events.emit('frame', this.#stats.snapshot());
     }, () => undefined);
     void readTimer?.().then((ms) => this.#stats.gpuTime(ms));
+    readProbe?.();
+  }
+
+  /** The ground probe under the eye, when some layer draws into it (see HeightProbe). */
+  #recordProbe(gpu: Gpu, encoder: GPUCommandEncoder, frame: FrameInfo, onError: (owner: string, err: unknown) => void): (() => void) | undefined {
+    if (!this.#graph.has('probe')) return undefined;
+    if (!gpu.probe) {
+      const probe = new HeightProbe(gpu.acquired.device, gpu.resources);
+      gpu.probe = { probe, helpers: frameMatrixHelpers(probe.camera) };
+    }
+    const begun = gpu.probe.probe.begin(encoder, this.#camera.eye);
+    if (!begun) return undefined;
+    this.#graph.run('probe', onError, begun.pass, { ...frame, camera: begun.camera, ...gpu.probe.helpers });
+    return gpu.probe.probe.end(encoder, begun.pass);
+  }
+
+  /** Ellipsoid height of the ground under the eye from the probe (null: unknown). */
+  get groundUnderEye(): number | null {
+    return this.#gpu?.probe?.probe.groundHeight ?? null;
   }
 
   // ---- device --------------------------------------------------------------------------------
@@ -408,6 +433,7 @@ export class Renderer {
       timer: acquired.timestamps ? new GpuTimer(device, resources) : undefined,
       readback: new ReadbackBelt(device, resources),
       mipmaps: new MipmapGenerator(root),
+      probe: undefined,
       target: undefined,
     };
     this.#presentDirty = true;
@@ -500,16 +526,7 @@ export class Renderer {
   // ---- canvas --------------------------------------------------------------------------------
 
   #attachCanvas(canvas: HTMLCanvasElement): void {
-    const fit = () => {
-      const rect = canvas.getBoundingClientRect();
-      if (rect.width > 0 && rect.height > 0) this.resize(rect.width, rect.height, this.options.pixelRatio ?? devicePixelRatio);
-    };
-    if (typeof ResizeObserver !== 'undefined') {
-      const ro = new ResizeObserver(fit);
-      ro.observe(canvas);
-      this.#instance.track({ destroy: () => ro.disconnect() }, 'listener');
-    }
-    fit();
+    fitCanvas(canvas, this.#instance, (w, h, r) => this.resize(w, h, r), () => this.options.pixelRatio ?? devicePixelRatio);
     if (this.options.controls !== false) {
       attachPointerControls(canvas, this.#instance, {
         getOrbit: () => {
@@ -518,6 +535,7 @@ export class Renderer {
         },
         setOrbit: (orbit) => this.setCamera({ orbit }),
         fovY: () => this.#fovY,
+        groundUnderEye: () => this.groundUnderEye,
       });
     }
   }

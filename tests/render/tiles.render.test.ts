@@ -110,6 +110,15 @@ describe('Google Photorealistic 3D Tiles', () => {
 });
 
 describe('Helsinki, the default scene (OpenStreetMap, generated offline)', () => {
+  test('the ground probe reads the height under the eye back from the tiles', async () => {
+    const r = await harness.call('inspect', { scene: 'helsinki', params: { view: 'street' }, width: 96, height: 64, settleMs: 120_000 });
+    expect(r.errors).toEqual([]);
+    // The generated ground stands 25.7 m above WGS84; under the eye there is ground or a roof.
+    expect(r.groundUnderEye).not.toBeNull();
+    expect(r.groundUnderEye!).toBeGreaterThan(25.5);
+    expect(r.groundUnderEye!).toBeLessThan(r.eyeAltitude);
+  });
+
   test.each(['street', 'drone', 'orbit'])('%s view matches its golden and credits OpenStreetMap', async (view) => {
     const img = await harness.call('render', { scene: 'helsinki', params: { view }, width: W, height: H, settleMs: 120_000 });
     expect(img.errors).toEqual([]);

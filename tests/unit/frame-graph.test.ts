@@ -10,7 +10,7 @@ const noError = (owner: string, err: unknown) => {
 
 describe('FrameGraph', () => {
   test('the pass order is fixed', () => {
-    expect(PASS_NAMES).toEqual(['prepare', 'compute', 'shadow', 'scene', 'screen', 'composite', 'overlay']);
+    expect(PASS_NAMES).toEqual(['prepare', 'compute', 'shadow', 'scene', 'screen', 'composite', 'overlay', 'probe']);
   });
 
   test('hooks run by order, ties in insertion order, and get the pass arguments', () => {

@@ -33,6 +33,8 @@ export interface TileStream {
   readonly loading: number;
   /** Bytes counted against the source's memory budget. */
   readonly memoryBytes: number;
+  /** The budget itself (bytes). */
+  readonly memoryBudgetBytes: number;
   listen(l: TileStreamListener): () => void;
   /** Drops every tile and fetches them again (the layer lost its GPU copies). */
   reload?(): void;

@@ -9,7 +9,8 @@ import type { FrameInfo } from './frame-info';
 //   screen    screen-space passes over the resolved scene (SSAO, EDL); gets the encoder
 //   composite full-screen composites over the resolved scene (aerial perspective, clouds)
 //   overlay   draws into the present pass after the tonemap (labels, HUD), in display space
-export const PASS_NAMES = ['prepare', 'compute', 'shadow', 'scene', 'screen', 'composite', 'overlay'] as const;
+//   probe     depth-only draws of the ground into the camera's height probe (its own camera)
+export const PASS_NAMES = ['prepare', 'compute', 'shadow', 'scene', 'screen', 'composite', 'overlay', 'probe'] as const;
 export type PassName = (typeof PASS_NAMES)[number];
 
 export interface PassHookArgs {
@@ -20,6 +21,7 @@ export interface PassHookArgs {
   screen: [encoder: GPUCommandEncoder, frame: FrameInfo];
   composite: [encoder: GPUCommandEncoder, frame: FrameInfo];
   overlay: [pass: GPURenderPassEncoder, frame: FrameInfo];
+  probe: [pass: GPURenderPassEncoder, frame: FrameInfo];
 }
 
 export type PassHook<P extends PassName> = (...args: PassHookArgs[P]) => void;

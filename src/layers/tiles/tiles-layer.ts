@@ -23,6 +23,7 @@ export interface TilesLayerOptions {
 
 interface GpuPrimitive {
   pipeline: GPURenderPipeline;
+  topology: TilePrimitive['topology'];
   vertices: GPUBuffer;
   vertexCount: number;
   indices: GPUBuffer | null;
@@ -39,6 +40,19 @@ interface GpuTile {
   lastSelectedMs: number;
 }
 
+const TILE_VERTEX_LAYOUT: GPUVertexBufferLayout = {
+  arrayStride: TILE_VERTEX_STRIDE,
+  attributes: [
+    { shaderLocation: 0, offset: 0, format: 'float32x3' },
+    { shaderLocation: 1, offset: 12, format: 'float32x3' },
+    { shaderLocation: 2, offset: 24, format: 'float32x2' },
+    { shaderLocation: 3, offset: 32, format: 'unorm8x4' },
+  ],
+};
+
+/** Tiles the ground probe can look at in one frame (its column is a few metres wide). */
+const PROBE_MAX_TILES = 64;
+
 const WRAP: Record<number, GPUAddressMode> = { 33071: 'clamp-to-edge', 33648: 'mirror-repeat', 10497: 'repeat' };
 
 export class TilesLayer implements Layer {
@@ -50,8 +64,11 @@ export class TilesLayer implements Layer {
   readonly #table: TransformTable;
   readonly #planes = new Float64Array(24);
   readonly #visible: GpuTile[] = [];
+  readonly #probeHits: GpuTile[] = [];
+  readonly #probeTable = new TransformTable(PROBE_MAX_TILES);
   #unlisten: (() => void) | undefined;
   #attachedBefore = false;
+  #holding = false;
   readonly #light = new Float32Array(8);
   #gpu:
     | {
@@ -65,10 +82,11 @@ export class TilesLayer implements Layer {
         xforms: GPUBuffer;
         light: GPUBuffer;
         white: GPUTexture;
+        probe: { pipeline: GPURenderPipeline; xforms: GPUBuffer; group: GPUBindGroup };
       }
     | undefined;
   /** Stats of the last frame. */
-  stats = { selected: 0, drawn: 0, uploaded: 0, gpuBytes: 0, uploads: 0, uploadMs: 0 };
+  stats = { selected: 0, drawn: 0, uploaded: 0, gpuBytes: 0, cachedBytes: 0, budgetBytes: 0, uploads: 0, uploadMs: 0 };
 
   /** `stream` may still be opening: a failure is reported on the renderer, which keeps running. */
   constructor(stream: TileStream | Promise<TileStream>, options: TilesLayerOptions & { id?: string } = {}) {
@@ -111,8 +129,23 @@ export class TilesLayer implements Layer {
     const light = resources.buffer(device, { label: 'tile-light', size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     const white = resources.texture(device, { size: [1, 1], format: 'rgba8unorm-srgb', usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
     device.queue.writeTexture({ texture: white }, new Uint8Array([255, 255, 255, 255]), { bytesPerRow: 4 }, [1, 1]);
+    const probeXforms = resources.buffer(device, { label: 'tile-probe-xforms', size: PROBE_MAX_TILES * 64, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+    const probeLayout = device.createBindGroupLayout({ entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } }] });
+    const probe = {
+      // Depth only, one sample: the ground probe needs heights, not colours.
+      pipeline: device.createRenderPipeline({
+        label: 'tiles-probe',
+        layout: device.createPipelineLayout({ bindGroupLayouts: [probeLayout] }),
+        vertex: { module, entryPoint: 'tileVertex', buffers: [TILE_VERTEX_LAYOUT] },
+        primitive: { topology: 'triangle-list', cullMode: 'none' },
+        depthStencil: REVERSED_Z_DEPTH,
+      }),
+      xforms: probeXforms,
+      group: device.createBindGroup({ layout: probeLayout, entries: [{ binding: 0, resource: { buffer: probeXforms } }] }),
+    };
     this.#gpu = {
       ctx,
+      probe,
       module,
       frameLayout,
       materialLayout,
@@ -130,6 +163,36 @@ export class TilesLayer implements Layer {
     this.#attachedBefore = true;
     ctx.hook('prepare', (frame) => this.#prepare(frame));
     ctx.hook('scene', (pass, frame) => this.#draw(pass, frame));
+    ctx.hook('probe', (pass, frame) => this.#drawProbe(pass, frame));
+  }
+
+  /** Depth of the tiles under the eye, for the camera's ground probe (triangles only). */
+  #drawProbe(pass: GPURenderPassEncoder, frame: FrameInfo): void {
+    const g = this.#gpu;
+    if (!g) return;
+    frustumPlanes(frame.camera.viewProj, this.#planes);
+    const hits = this.#probeHits;
+    hits.length = 0;
+    for (const t of this.#tiles.values()) {
+      if (frame.timeMs - t.lastSelectedMs > this.#opts.hysteresisMs) continue;
+      const c = t.record.centre;
+      if (sphereInFrustum(this.#planes, c[0], c[1], c[2], t.record.radius) === 'outside') continue;
+      if (hits.length >= PROBE_MAX_TILES) break;
+      frame.clipFromCentre(c, this.#probeTable.scratch, hits.length * 16);
+      hits.push(t);
+    }
+    if (!hits.length) return;
+    this.#probeTable.upload(g.ctx.device, g.probe.xforms, hits.length);
+    pass.setPipeline(g.probe.pipeline);
+    pass.setBindGroup(0, g.probe.group);
+    for (let slot = 0; slot < hits.length; slot++) {
+      for (const p of hits[slot].primitives) {
+        if (!p.indices || p.topology !== 'triangle-list') continue;
+        pass.setVertexBuffer(0, p.vertices);
+        pass.setIndexBuffer(p.indices, p.indexFormat);
+        pass.drawIndexed(p.indexCount, 1, 0, 0, slot);
+      }
+    }
   }
 
   credits(): string[] {
@@ -139,7 +202,8 @@ export class TilesLayer implements Layer {
   busy(): boolean {
     const s = this.#stream;
     if (!s) return this.#streamError === undefined;
-    return s.loading > 0 || s.selected.some((r) => r.geometry !== null && !this.#tiles.has(r.id));
+    // A just-deselected tile still held on screen is part of a transition, not the settled view.
+    return this.#holding || s.loading > 0 || s.selected.some((r) => r.geometry !== null && !this.#tiles.has(r.id));
   }
 
   /** The tile stream, once it has opened. */
@@ -180,17 +244,7 @@ export class TilesLayer implements Layer {
         vertex: {
           module: g.module,
           entryPoint: 'tileVertex',
-          buffers: [
-            {
-              arrayStride: TILE_VERTEX_STRIDE,
-              attributes: [
-                { shaderLocation: 0, offset: 0, format: 'float32x3' },
-                { shaderLocation: 1, offset: 12, format: 'float32x3' },
-                { shaderLocation: 2, offset: 24, format: 'float32x2' },
-                { shaderLocation: 3, offset: 32, format: 'unorm8x4' },
-              ],
-            },
-          ],
+          buffers: [TILE_VERTEX_LAYOUT],
         },
         fragment: {
           module: g.module,
@@ -268,6 +322,7 @@ export class TilesLayer implements Layer {
       device.queue.writeBuffer(material, 0, new Float32Array([...p.baseColor, p.texture ? 1 : 0, p.topology === 'triangle-list' ? 0 : 1, 0, 0]));
       primitives.push({
         pipeline: this.#pipeline(p.topology, p.doubleSided),
+        topology: p.topology,
         vertices,
         vertexCount: il.vertexCount,
         indices,
@@ -360,6 +415,9 @@ export class TilesLayer implements Layer {
     this.stats.drawn = visible.length;
     this.stats.uploaded = this.#tiles.size;
     this.stats.gpuBytes = gpuBytes;
+    this.stats.cachedBytes = this.#stream?.memoryBytes ?? 0;
+    this.stats.budgetBytes = this.#stream?.memoryBudgetBytes ?? 0;
+    this.#holding = held;
     if (held) g.ctx.requestRender(); // a held tile must be let go once its time is up
     if (!visible.length) return;
     this.#table.upload(g.ctx.device, g.xforms, visible.length);

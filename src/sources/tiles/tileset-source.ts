@@ -181,6 +181,10 @@ export class TilesetSource implements TileStream {
     return this.#counts;
   }
 
+  get memoryBudgetBytes(): number {
+    return this.#budget;
+  }
+
   /** Highest memoryBytes seen after any update. */
   get peakMemoryBytes(): number {
     return this.#peakMemoryBytes;
