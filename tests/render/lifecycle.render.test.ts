@@ -1,20 +1,14 @@
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { ensureBuilt } from '../../src/cli/ensure-build';
-import { imageToPng, openHarness, type HarnessSession } from '../../src/cli/harness-driver';
+import { describe, expect, test } from 'vitest';
+import { imageToPng } from '../../src/cli/harness-driver';
+import { useHarness } from '../support/harness';
 import { compareWithGolden } from '../support/golden';
 
-let harness: HarnessSession;
-beforeAll(async () => {
-  harness = await openHarness({ dist: ensureBuilt() });
-});
-afterAll(async () => {
-  await harness?.close();
-});
+const session = useHarness();
 
 describe('camera flights', () => {
   test('flyTo lands on its target and a setCamera interrupts a flight', async () => {
     const target = { lat: 60.1712, lng: 24.9415, altitude: 20, range: 350, heading: 120, tilt: 40 };
-    const r = await harness.call('flyToCheck', target);
+    const r = await session().call('flyToCheck', target);
     expect(r.landed).toBe(true);
     expect(r.final!.lat).toBeCloseTo(target.lat, 9);
     expect(r.final!.lng).toBeCloseTo(target.lng, 9);
@@ -28,7 +22,7 @@ describe('camera flights', () => {
 
 describe('lifecycle', () => {
   test('creating and disposing 20 renderers leaves the live counts at their baseline', async () => {
-    const r = await harness.call('lifecycle', 20);
+    const r = await session().call('lifecycle', 20);
     // Sanity: the renderers really held resources and listeners while alive.
     expect(r.peak.buffer).toBeGreaterThan(r.afterShared.buffer + 20);
     expect(r.peak.texture).toBeGreaterThan(r.afterShared.texture + 20);
@@ -39,7 +33,7 @@ describe('lifecycle', () => {
   });
 
   test('after a forced device.destroy() the view recovers and matches its golden', async () => {
-    const r = await harness.call('deviceLoss', { scene: 'globe', width: 256, height: 160 });
+    const r = await session().call('deviceLoss', { scene: 'globe', width: 256, height: 160 });
     expect(r.events[0]).toMatch(/^lost:/);
     expect(r.events).toContain('restored');
     expect(r.generationAfter).toBe(r.generationBefore + 1);

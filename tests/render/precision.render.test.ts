@@ -1,8 +1,7 @@
 import { Matrix4, Vector3 } from '@math.gl/core';
 import { Ellipsoid } from '@math.gl/geospatial';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { ensureBuilt } from '../../src/cli/ensure-build';
-import { openHarness, type HarnessSession } from '../../src/cli/harness-driver';
+import { describe, expect, test } from 'vitest';
+import { useHarness } from '../support/harness';
 import { PRECISION_SITE } from '../../src/scenes/precision-quad';
 
 // A 1 m quad at ECEF ~6.4e6 m seen from 10 m. Its edges must land within 0.5 px of an
@@ -13,13 +12,7 @@ const W = 256;
 const H = 256;
 const FOV_Y_DEG = 10;
 
-let harness: HarnessSession;
-beforeAll(async () => {
-  harness = await openHarness({ dist: ensureBuilt() });
-});
-afterAll(async () => {
-  await harness?.close();
-});
+const session = useHarness();
 
 /** The quad's corners in pixel coordinates, from math.gl's ellipsoid and matrices. */
 function analyticCorners(dxMetres: number): Array<[number, number]> {
@@ -78,7 +71,7 @@ const decode = (v: number) => {
 };
 
 async function measured(dxMm: number): Promise<Float64Array> {
-  const img = await harness.call('render', { scene: 'precision-quad', params: { dx: dxMm }, width: W, height: H });
+  const img = await session().call('render', { scene: 'precision-quad', params: { dx: dxMm }, width: W, height: H });
   expect(img.errors).toEqual([]);
   const rgba = Buffer.from(img.rgba, 'base64');
   const cov = new Float64Array(W * H);

@@ -1,6 +1,6 @@
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { ensureBuilt } from '../../src/cli/ensure-build';
-import { imageToPng, openHarness, type HarnessSession } from '../../src/cli/harness-driver';
+import { describe, expect, test } from 'vitest';
+import { imageToPng } from '../../src/cli/harness-driver';
+import { useHarness } from '../support/harness';
 import { TONEMAPS } from '../../src/engine/present/tonemap';
 import type { HarnessRenderRequest } from '../../src/app/harness';
 import { compareWithGolden } from '../support/golden';
@@ -11,16 +11,10 @@ import { compareWithGolden } from '../support/golden';
 const W = 256;
 const H = 160;
 
-let harness: HarnessSession;
-beforeAll(async () => {
-  harness = await openHarness({ dist: ensureBuilt() });
-});
-afterAll(async () => {
-  await harness?.close();
-});
+const session = useHarness();
 
 async function expectGolden(name: string, req: HarnessRenderRequest) {
-  const img = await harness.call('render', req);
+  const img = await session().call('render', req);
   expect(img.errors, 'the renderer reported errors').toEqual([]);
   const result = compareWithGolden(name, imageToPng(img));
   expect(result.ok, result.message).toBe(true);
@@ -42,7 +36,7 @@ describe('render goldens', () => {
   test('the background is presented exactly, whatever the tonemap and exposure', async () => {
     // tonemap-swatches clears to display grey 0.25 → 64 in 8 bits; corners are background.
     for (const tonemap of TONEMAPS) {
-      const img = imageToPng(await harness.call('render', { scene: 'tonemap-swatches', width: 64, height: 40, tonemap, exposure: 3 }));
+      const img = imageToPng(await session().call('render', { scene: 'tonemap-swatches', width: 64, height: 40, tonemap, exposure: 3 }));
       for (const [x, y] of [[0, 0], [63, 0], [0, 39], [63, 39]]) {
         const i = (y * 64 + x) * 4;
         expect([img.data[i], img.data[i + 1], img.data[i + 2]], `${tonemap} corner ${x},${y}`).toEqual([64, 64, 64]);
@@ -55,7 +49,7 @@ describe('render goldens', () => {
     // below or at white; AgX desaturates to near white. Mid grey (column 3, radiance 1) must
     // be darker than white under every curve except None.
     const probe = async (tonemap: string) => {
-      const png = imageToPng(await harness.call('render', { scene: 'tonemap-swatches', width: W, height: H, tonemap: tonemap as never }));
+      const png = imageToPng(await session().call('render', { scene: 'tonemap-swatches', width: W, height: H, tonemap: tonemap as never }));
       const at = (x: number, y: number) => png.data[(y * W + x) * 4];
       return { bright: at(173, 40), mid: at(128, 40) };
     };

@@ -1,6 +1,5 @@
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { ensureBuilt } from '../../src/cli/ensure-build';
-import { openHarness, type HarnessSession } from '../../src/cli/harness-driver';
+import { describe, expect, test } from 'vitest';
+import { useHarness } from '../support/harness';
 import { HELSINKI_FLIGHT } from '../../src/scenes/helsinki';
 
 // A scripted flight over Helsinki with a tight tile budget: eviction must happen, the cached
@@ -8,18 +7,11 @@ import { HELSINKI_FLIGHT } from '../../src/scenes/helsinki';
 // and nothing may be drawn from a freed buffer (WebGPU would report a destroyed buffer).
 
 const BUDGET = 6 * 2 ** 20;
-let harness: HarnessSession;
-
-beforeAll(async () => {
-  harness = await openHarness({ dist: ensureBuilt() });
-});
-afterAll(async () => {
-  await harness?.close();
-});
+const session = useHarness();
 
 describe('streaming Helsinki along a scripted flight', () => {
   test('budget kept, requests accounted for, no freed buffer drawn', async () => {
-    const r = await harness.call('fly', {
+    const r = await session().call('fly', {
       scene: 'helsinki', params: { budget: BUDGET }, width: 240, height: 150, path: HELSINKI_FLIGHT, framesPerLeg: 4, settleMs: 60_000,
     });
     expect(r.errors, r.errors.join('\n')).toEqual([]);
