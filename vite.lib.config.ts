@@ -7,6 +7,7 @@ import typegpu from 'unplugin-typegpu/vite';
 // dropped TypeGPU side effect would show.
 export default defineConfig({
   plugins: [typegpu({})],
+  publicDir: false,
   build: {
     outDir: 'dist-lib',
     emptyOutDir: true,
