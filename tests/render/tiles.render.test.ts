@@ -7,6 +7,7 @@ import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { ensureBuilt } from '../../src/cli/ensure-build';
 import { imageToPng, openHarness, type HarnessSession } from '../../src/cli/harness-driver';
 import { defaultDataDir } from '../../src/cli/serve-options';
+import { writeDracoFixtures } from '../support/draco-fixture';
 import { compareWithGolden } from '../support/golden';
 
 // The CesiumGS 3D Tiles samples streamed through loaders.gl and drawn by the tiles layer, and
@@ -27,6 +28,7 @@ beforeAll(async () => {
   bytes.fill(0x5a, 12, bytes.length); // keep the 12-byte GLB header, scramble the chunks
   writeFileSync(glb, bytes);
   writeFileSync(path.join(fixtures, 'invalid.json'), '{ "asset": { "version": "1.1" }, "root": ');
+  await writeDracoFixtures(fixtures);
   harness = await openHarness({ dist: ensureBuilt(), mounts: { '/fixtures/': fixtures } });
 });
 
@@ -54,6 +56,20 @@ describe('3D Tiles samples', () => {
     expect(r.ok, r.message).toBe(true);
   });
 
+});
+
+describe('Draco', () => {
+  test('a KHR_draco_mesh_compression tile decodes offline (served decoder) and looks like its plain twin', async () => {
+    const plain = await render({ sample: 'bbox', url: '/fixtures/plain/tileset.json', range: '55' });
+    const draco = await render({ sample: 'bbox', url: '/fixtures/draco/tileset.json', range: '55' });
+    expect(plain.errors).toEqual([]);
+    expect(draco.errors).toEqual([]);
+    const r = compareWithGolden('tiles-draco-surface', imageToPng(plain));
+    expect(r.ok, r.message).toBe(true);
+    // 14-bit quantisation moves vertices by < 0.1 mm here: the same picture.
+    const same = compareWithGolden('tiles-draco-surface', imageToPng(draco));
+    expect(same.ok, same.message).toBe(true);
+  });
 });
 
 describe('device loss with streamed tiles', () => {

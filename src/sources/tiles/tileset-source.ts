@@ -30,6 +30,8 @@ export interface TilesetSourceOptions {
   /** Horizon term: base density (1/m) and strength (pixels). */
   horizonDensity?: number;
   horizonFactor?: number;
+  /** Where draco_wasm_wrapper.js and draco_decoder.wasm are served (default: /draco/ of the page). */
+  dracoBaseUrl?: string;
   /** Extra loaders.gl load options (fetch headers, query parameters for keys). */
   loadOptions?: Record<string, unknown>;
 }
@@ -131,6 +133,7 @@ export class TilesetSource implements TileStream {
       worker: false, // workers would be fetched from a CDN; decoding stays in this thread
       '3d-tiles': { loadGLTF: true },
       gltf: { loadImages: true, decompressMeshes: true },
+      ...dracoLibraries(opts.dracoBaseUrl),
       ...opts.loadOptions,
     };
     let json: unknown;
@@ -381,3 +384,14 @@ function tileUrl(t: LoadersTile): string | undefined {
   return content ? (ts?.getTileUrl?.(content) ?? content) : undefined;
 }
 
+
+/**
+ * The Draco decoder served with the app (public/draco/), so loaders.gl never reaches for its
+ * CDN. Outside a page (Node tests) there is no origin to serve it from, and nothing is set.
+ */
+function dracoLibraries(base?: string): { modules?: Record<string, string> } {
+  const origin = typeof location !== 'undefined' ? location.href : undefined;
+  if (!base && !origin) return {};
+  const root = new URL(base ?? '/draco/', origin).href.replace(/\/?$/, '/');
+  return { modules: { 'draco_wasm_wrapper.js': `${root}draco_wasm_wrapper.js`, 'draco_decoder.wasm': `${root}draco_decoder.wasm` } };
+}
