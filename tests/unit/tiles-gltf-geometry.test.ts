@@ -432,10 +432,3 @@ describe('pnts-style point content: sRGB colour bytes come out linear', () => {
   });
 });
 
-describe('tile formats not drawn yet are named, not misplaced', () => {
-  test('i3dm and cmpt contents throw UnsupportedTileContentError', async () => {
-    const { geometryFromContent, UnsupportedTileContentError } = await import('../../src/sources/tiles/gltf-geometry');
-    expect(() => geometryFromContent({ type: 'i3dm', gltf: { nodes: [] } }, [0, 0, 0])).toThrow(UnsupportedTileContentError);
-    expect(() => geometryFromContent({ type: 'cmpt' }, [0, 0, 0])).toThrow(/composite tiles \(cmpt\)/);
-  });
-});

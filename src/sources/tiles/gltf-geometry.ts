@@ -50,6 +50,40 @@ export interface DecodedTileContent {
 
 export class UnsupportedTileContentError extends Error {}
 
+/** Most instances one i3dm tile may expand to (each copies the model's vertices). */
+export const MAX_INSTANCES = 10_000;
+
+const ROT_Y_TO_Z = [1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1];
+const ROT_Z_TO_Y = [1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1];
+
+function instancePlacements(content: DecodedTileContent, model: Mat): Mat[] {
+  const instances = (content as { instances?: Array<{ modelMatrix?: Mat }> }).instances ?? [];
+  if (instances.length > MAX_INSTANCES) throw new UnsupportedTileContentError(`i3dm with ${instances.length} instances (more than ${MAX_INSTANCES})`);
+  const yUp = ((content as { gltfUpAxis?: string }).gltfUpAxis ?? 'Y') === 'Y';
+  const base = yUp ? mul(model, ROT_Z_TO_Y) : model;
+  return instances.map((inst) => {
+    const m = mul(base, inst.modelMatrix ?? IDENTITY);
+    return yUp ? mul(m, ROT_Y_TO_Z) : m;
+  });
+}
+
+/** Composite tiles: each inner tile with its own RTC centre and up-axis, under the outer placement. */
+function compositeGeometry(content: DecodedTileContent, outer: Mat, centre: [number, number, number]): TileGeometry {
+  const inner = (content as { tiles?: Array<DecodedTileContent & { rtcCenter?: number[]; gltfUpAxis?: string }> }).tiles ?? [];
+  const primitives: TilePrimitive[] = [];
+  let radius = 0;
+  for (const t of inner) {
+    let m: Mat = outer;
+    if (t.rtcCenter) m = mul(m, [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, t.rtcCenter[0], t.rtcCenter[1], t.rtcCenter[2], 1]);
+    if (t.gltf && (t.gltfUpAxis ?? 'Y') === 'Y') m = mul(m, ROT_Y_TO_Z);
+    const g = geometryFromContent({ ...t, cartesianModelMatrix: m }, centre);
+    primitives.push(...g.primitives);
+    radius = Math.max(radius, g.radius);
+  }
+  if (!primitives.length) throw new UnsupportedTileContentError('the composite tile holds nothing to draw');
+  return { centre, radius, primitives };
+}
+
 const IDENTITY = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
 function mul(a: Mat, b: Mat): number[] {
@@ -242,18 +276,18 @@ function finish(bounds: Bounds, primitives: TilePrimitive[]): TileGeometry {
 
 /** Canonical geometry of a decoded tile, relative to `centre` (the tile's bounding-volume centre). */
 export function geometryFromContent(content: DecodedTileContent, centre: [number, number, number]): TileGeometry {
-  // Instanced (i3dm) and composite (cmpt) tiles need per-instance and per-inner-tile placement
-  // that is not drawn yet: say so rather than drawing them in the wrong place.
-  if (content.type === 'i3dm') throw new UnsupportedTileContentError('instanced 3D model tiles (i3dm) are not supported yet');
-  if (content.type === 'cmpt') throw new UnsupportedTileContentError('composite tiles (cmpt) are not supported yet');
   const model = content.cartesianModelMatrix ?? IDENTITY;
+  if (content.type === 'cmpt') return compositeGeometry(content, model, centre);
   const bounds: Bounds = { centre, r2: 0 };
   const primitives: TilePrimitive[] = [];
   if (content.gltf) {
     const g = content.gltf;
     const scene = typeof g.scene === 'object' ? g.scene : g.scenes?.[typeof g.scene === 'number' ? g.scene : 0];
     const roots = scene?.nodes ?? g.nodes ?? [];
-    for (const n of roots) walk(n, model, primitives, bounds);
+    // Instanced models (i3dm): each instance sits between the tile's RTC translation and the
+    // model's y-up → z-up turn, which loaders.gl folded into one matrix: unfold, place, refold.
+    const placements = content.type === 'i3dm' ? instancePlacements(content, model) : [model];
+    for (const m of placements) for (const n of roots) walk(n, m, primitives, bounds);
     // loaders.gl parses some garbage as an empty glTF: nothing to draw is a broken tile.
     if (primitives.length === 0) throw new UnsupportedTileContentError('the glTF has no mesh to draw (empty or corrupt content)');
     return finish(bounds, primitives);
