@@ -7,3 +7,4 @@ export type { Mat4 } from './mat4.js';
 export * from './projection.js';
 export * from './frustum.js';
 export * from './tf/index.js';
+export * as player from './player/index.js';
