@@ -65,7 +65,7 @@ export class HeightProbe {
   /** Ellipsoid height of the ground under the eye, or null when unknown. */
   groundHeight: number | null = null;
 
-  constructor(private readonly device: GPUDevice, reg: ResourceRegistry) {
+  constructor(device: GPUDevice, reg: ResourceRegistry) {
     this.#depth = reg.texture(device, {
       label: 'height-probe',
       size: [PROBE_TEXELS, PROBE_TEXELS],

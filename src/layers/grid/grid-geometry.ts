@@ -45,7 +45,6 @@ export function gridLines(opts: Partial<GridOptions> = {}): LineSet {
     colors.set([c[0], c[1], c[2], c[0], c[1], c[2]], k * 6);
     k++;
   };
-  const h = n * o.spacing;
   for (let i = -n; i <= n; i++) {
     const c = i % o.majorEvery === 0 ? o.majorColor : o.minorColor;
     for (let j = -n; j < n; j++) {
