@@ -5,35 +5,14 @@ import {
   type GlobeView, cameraFromGlobeView, cameraFromLookAt, createCameraMatrices, ecefOf, eyeAltitude, globeViewPose,
 } from '../../src/core/camera';
 import { adaptiveNearFar } from '../../src/core/projection';
+import { DEG, ELL, add, sub, scale, dot, len, lin, enu, ecefRef, geoRef, type V3 } from '../support/reference-geometry';
 
 // References: hand-written ENU formulas, math.gl's Ellipsoid (geodetic <-> ECEF) and math.gl's
 // Matrix4.lookAt. Nothing below reuses the engine's own wgs84/enu/mat4 helpers for expectations.
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
-type V3 = [number, number, number];
 
-const add = (p: ArrayLike<number>, q: ArrayLike<number>, s = 1): V3 => [p[0] + s * q[0], p[1] + s * q[1], p[2] + s * q[2]];
-const sub = (p: ArrayLike<number>, q: ArrayLike<number>): V3 => [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-const dot = (p: ArrayLike<number>, q: ArrayLike<number>) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-const len = (p: ArrayLike<number>) => Math.hypot(p[0], p[1], p[2]);
-const scale = (p: ArrayLike<number>, s: number): V3 => [p[0] * s, p[1] * s, p[2] * s];
-const lin = (...terms: [number, ArrayLike<number>][]): V3 =>
-  terms.reduce<V3>((acc, [s, v]) => add(acc, v, s), [0, 0, 0]);
 
-/** East, north, up at a geodetic lat/lng (textbook formulas). */
-function enu(latDeg: number, lngDeg: number): { e: V3; n: V3; u: V3 } {
-  const sp = Math.sin(latDeg * DEG), cp = Math.cos(latDeg * DEG);
-  const sl = Math.sin(lngDeg * DEG), cl = Math.cos(lngDeg * DEG);
-  return { e: [-sl, cl, 0], n: [-sp * cl, -sp * sl, cp], u: [cp * cl, cp * sl, sp] };
-}
 
-const ecefRef = (lat: number, lng: number, h: number): V3 => ELL.cartographicToCartesian([lng, lat, h]) as V3;
-/** math.gl: [lng, lat, height]. */
-const geoRef = (p: ArrayLike<number>) => {
-  const [lng, lat, h] = ELL.cartesianToCartographic([p[0], p[1], p[2]]);
-  return { lat, lng, h };
-};
 
 /** Clip coordinates of a world point: viewProj · (p, 1), by hand. */
 function clip(m: ArrayLike<number>, p: ArrayLike<number>): [number, number, number, number] {

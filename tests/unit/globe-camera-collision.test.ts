@@ -4,15 +4,13 @@ import {
   DEFAULT_CLEARANCE, type OrbitState, cameraFromOrbit, clampToGround, clearanceOf, eyeOf, orbit, orbitFromGlobeView,
   panBySurfaceGrab, rayFromPixel, withTilt, zoomTowardCursor,
 } from '../../src/core/globe-camera/index';
+import { DEG, ELL, dot } from '../support/reference-geometry';
 
 // References: eye heights and lat/lng from math.gl's Ellipsoid; tilt from math.gl's geodetic
 // normal. The ground is a synthetic city (blocks up to ~60 m) sampled under the eye, standing
 // in for the engine's height probe.
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
 const W = 1000, H = 700, FOV = 45;
-const dot = (p: ArrayLike<number>, q: ArrayLike<number>) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
 const carto = (p: ArrayLike<number>) => {
   const [lng, lat, h] = ELL.cartesianToCartographic([p[0], p[1], p[2]]);
   return { lat, lng, h };

@@ -1,15 +1,13 @@
 import { describe, expect, test } from 'vitest';
 import { Matrix4 } from '@math.gl/core';
-import { Ellipsoid } from '@math.gl/geospatial';
 import { attachPointerControls, type ControlTarget } from '../../src/engine/canvas/pointer-controls';
 import { ResourceRegistry } from '../../src/engine/gpu/resources';
 import { type OrbitState, eyeOf, globeViewFromOrbit, orbitFromGlobeView } from '../../src/core/globe-camera/index';
+import { DEG, ELL } from '../support/reference-geometry';
 
 // The pointer controls over a stand-in canvas (no DOM): the events are plain objects, and the
 // effects are checked with math.gl references (projection of the grabbed point, eye heights).
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
 const W = 800, H = 600, FOV = 45;
 const LEFT = 20, TOP = 10; // the canvas is not at the page origin
 

@@ -3,16 +3,11 @@ import { Ellipsoid } from '@math.gl/geospatial';
 import {
   type OrbitState, easeInOutCubic, eyeOf, flyTo, orbitFromGlobeView, suggestedFlightMs,
 } from '../../src/core/globe-camera/index';
+import { DEG, ELL, dot, len, dist, type V3 } from '../support/reference-geometry';
 
 // References: math.gl's Ellipsoid (heights, normals, lat/lng), the haversine ground distance on
 // the mean sphere, and plain vector geometry for continuity.
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
-type V3 = [number, number, number];
-const dot = (p: ArrayLike<number>, q: ArrayLike<number>) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-const len = (p: ArrayLike<number>) => Math.hypot(p[0], p[1], p[2]);
-const dist = (p: ArrayLike<number>, q: ArrayLike<number>) => Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
 const angle = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.atan2(len([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]), dot(a, b));
 const carto = (p: ArrayLike<number>) => {
   const [lng, lat, h] = ELL.cartesianToCartographic([p[0], p[1], p[2]]);

@@ -1,15 +1,10 @@
 import { describe, expect, test } from 'vitest';
-import { Ellipsoid } from '@math.gl/geospatial';
 import { MAX_TILT_DEG, type OrbitState, eyeOf, orbit, orbitFromGlobeView, withTilt } from '../../src/core/globe-camera/index';
+import { DEG, ELL, dot, len, type V3 } from '../support/reference-geometry';
 
 // References: math.gl's geodetic normal at the centre (tilt = angle between the reversed view
 // direction and it) and textbook ENU axes at the centre's math.gl latitude/longitude (heading).
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
-type V3 = [number, number, number];
-const dot = (p: ArrayLike<number>, q: ArrayLike<number>) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-const len = (p: ArrayLike<number>) => Math.hypot(p[0], p[1], p[2]);
 const angleDiff = (a: number, b: number) => Math.abs(((a - b + 540) % 360) - 180);
 
 function frameRef(s: OrbitState) {

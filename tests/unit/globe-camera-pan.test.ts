@@ -4,17 +4,13 @@ import { Ellipsoid } from '@math.gl/geospatial';
 import {
   type OrbitState, cameraFromOrbit, eyeOf, intersectEllipsoid, orbitFromGlobeView, panBySurfaceGrab, rayFromPixel,
 } from '../../src/core/globe-camera/index';
+import { DEG, ELL, dot, len, type V3 } from '../support/reference-geometry';
 
 // References: math.gl's Ellipsoid (geodetic normal, heights, lat/lng) and math.gl's lookAt +
 // the pinhole model to project points. The right vector is read from the view matrix the engine
 // would render with, and compared against math.gl's geodetic normal at the centre.
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
 const W = 1000, H = 700, FOV = 45;
-type V3 = [number, number, number];
-const dot = (p: ArrayLike<number>, q: ArrayLike<number>) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-const len = (p: ArrayLike<number>) => Math.hypot(p[0], p[1], p[2]);
 const angle = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.atan2(len([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]), dot(a, b));
 const carto = (p: ArrayLike<number>) => {
   const [lng, lat, h] = ELL.cartesianToCartographic([p[0], p[1], p[2]]);

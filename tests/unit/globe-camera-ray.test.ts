@@ -4,18 +4,13 @@ import { Ellipsoid } from '@math.gl/geospatial';
 import {
   cameraFromOrbit, eyeOf, intersectEllipsoid, intersectSphere, limbPoint, orbitFromGlobeView, rayFromPixel, type Ray,
 } from '../../src/core/globe-camera/index';
+import { DEG, ELL, dot, len, norm, type V3 } from '../support/reference-geometry';
 
 // References: math.gl's Matrix4.lookAt for the camera rotation, the pinhole model
 // (tan(fov/2) · aspect) for pixel directions, math.gl's Ellipsoid heights, and bisection along
 // the ray for the first crossing of the surface.
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
 const A = 6378137, B = 6356752.314245179;
-type V3 = [number, number, number];
-const dot = (p: ArrayLike<number>, q: ArrayLike<number>) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-const len = (p: ArrayLike<number>) => Math.hypot(p[0], p[1], p[2]);
-const norm = (p: ArrayLike<number>): V3 => { const l = len(p); return [p[0] / l, p[1] / l, p[2] / l]; };
 const at = (r: Ray, t: number): V3 => [r.origin[0] + t * r.direction[0], r.origin[1] + t * r.direction[1], r.origin[2] + t * r.direction[2]];
 const heightRef = (p: ArrayLike<number>) => ELL.cartesianToCartographic([p[0], p[1], p[2]])[2];
 const angle = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.atan2(len([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]), dot(a, b));

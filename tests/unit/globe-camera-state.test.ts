@@ -6,29 +6,12 @@ import { adaptiveNearFar } from '../../src/core/projection';
 import {
   type OrbitState, cameraFromOrbit, eyeOf, globeViewFromOrbit, levelState, orbitFromGlobeView, orbitNearFar, tiltOf,
 } from '../../src/core/globe-camera/index';
+import { DEG, ELL, dot, len, cross, lin, enu, ecefRef, geoRef, type V3 } from '../support/reference-geometry';
 
 // References: textbook ENU formulas, math.gl's Ellipsoid (geodetic <-> ECEF, surface normals)
 // and math.gl's Matrix4.lookAt. The engine's own wgs84/enu/mat4 helpers are not used for expectations.
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
-type V3 = [number, number, number];
-const dot = (p: ArrayLike<number>, q: ArrayLike<number>) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-const len = (p: ArrayLike<number>) => Math.hypot(p[0], p[1], p[2]);
-const cross = (a: ArrayLike<number>, b: ArrayLike<number>): V3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const lin = (...terms: [number, ArrayLike<number>][]): V3 =>
-  terms.reduce<V3>((acc, [s, v]) => [acc[0] + s * v[0], acc[1] + s * v[1], acc[2] + s * v[2]], [0, 0, 0]);
 
-function enu(latDeg: number, lngDeg: number): { e: V3; n: V3; u: V3 } {
-  const sp = Math.sin(latDeg * DEG), cp = Math.cos(latDeg * DEG);
-  const sl = Math.sin(lngDeg * DEG), cl = Math.cos(lngDeg * DEG);
-  return { e: [-sl, cl, 0], n: [-sp * cl, -sp * sl, cp], u: [cp * cl, cp * sl, sp] };
-}
-const ecefRef = (lat: number, lng: number, h: number): V3 => ELL.cartographicToCartesian([lng, lat, h]) as V3;
-const geoRef = (p: ArrayLike<number>) => {
-  const [lng, lat, h] = ELL.cartesianToCartographic([p[0], p[1], p[2]]);
-  return { lat, lng, h };
-};
 const normalRef = (p: ArrayLike<number>): V3 => {
   const g = ELL.cartesianToCartographic([p[0], p[1], p[2]]);
   return ELL.geodeticSurfaceNormalCartographic(g) as V3;

@@ -1,21 +1,17 @@
 import { describe, expect, test } from 'vitest';
 import { Matrix4 } from '@math.gl/core';
-import { Ellipsoid } from '@math.gl/geospatial';
 import {
   MAX_RANGE, MIN_RANGE, type OrbitState, cameraFromOrbit, eyeOf, orbitFromGlobeView, rayFromPixel, zoomTowardCursor,
 } from '../../src/core/globe-camera/index';
+import { DEG, ELL, dot, type V3 } from '../support/reference-geometry';
 
 // References: the grabbed point comes from the reference pinhole ray (math.gl lookAt) and a
 // plain quadratic in the ellipsoid's scaled space; it is projected each step with math.gl's
 // lookAt + perspective matrices. The engine's own code is only what is under test: the cursor
 // ray the controls cast (rayFromPixel) and zoomTowardCursor.
 
-const DEG = Math.PI / 180;
-const ELL = Ellipsoid.WGS84;
 const A = 6378137, B = 6356752.314245179;
 const W = 1280, H = 800, FOV = 45;
-type V3 = [number, number, number];
-const dot = (p: ArrayLike<number>, q: ArrayLike<number>) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
 
 function matricesRef(s: OrbitState) {
   const e = eyeOf(s);

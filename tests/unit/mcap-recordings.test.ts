@@ -6,6 +6,7 @@ import { memorySource } from '../../src/sources/mcap/byte-source';
 import { defaultDecompressHandlers } from '../../src/sources/mcap/decompress';
 import { MessageDecoder } from '../../src/sources/decode/index';
 import type { FrameTransforms } from '../../src/core/messages/index';
+import { readUntilError } from '../support/mcap';
 
 // The real recordings in shared/data/mcap: a ROS 1 bag converted to MCAP (413 zstd chunks with
 // full index) and a writer-crash file whose only chunk was never closed.
@@ -20,16 +21,6 @@ async function collect(rec: McapRecording, opts?: Parameters<McapRecording['read
   return out;
 }
 
-/** Reads the rest until it throws; returns what came before and the error. */
-async function collectUntilError(rec: McapRecording): Promise<{ messages: McapMessage[]; error: unknown }> {
-  const messages: McapMessage[] = [];
-  try {
-    for await (const m of rec.readMessages()) messages.push(m);
-  } catch (error) {
-    return { messages, error };
-  }
-  return { messages, error: undefined };
-}
 
 /**
  * An independent little reader of ROS 1 tf2_msgs/TFMessage bytes (uint32 count; per transform:
@@ -149,7 +140,7 @@ describe('compressed.mcap (real ROS 1 recording)', () => {
     expect(rec.mode).toBe('streamed');
     expect(rec.problems[0]).toMatchObject({ severity: 'warning' });
     expect(rec.problems[0].message).toMatch(/index cannot be used/);
-    const { messages, error } = await collectUntilError(rec);
+    const { messages, error } = await readUntilError(rec);
     expect(error).toBeInstanceOf(McapFormatError);
     const e = error as McapFormatError;
     expect(e.message).toMatch(/unexpected end of file/);
@@ -182,7 +173,7 @@ describe('chunk_not_closed.mcap (a writer that died mid-chunk)', () => {
     // magic (8) + Header record (9 + 4 + 0 + 4 + 14) = 39: where the Chunk starts.
     const problem = rec.problems.find((p) => p.severity === 'error');
     expect(problem?.offset).toBe(39);
-    const { messages, error } = await collectUntilError(rec);
+    const { messages, error } = await readUntilError(rec);
     expect(messages).toEqual([]);
     expect(error).toBeInstanceOf(McapFormatError);
     expect((error as McapFormatError).offset).toBe(39);

@@ -1,6 +1,7 @@
 import { describe, expect, test, vi } from 'vitest';
 import { openMcap, McapFormatError, type McapMessage, type McapRecording } from '../../src/sources/mcap/index';
 import { McapBuilder } from '../../src/sources/mcap/write';
+import { readUntilError } from '../support/mcap';
 
 // Hostile and broken files, crafted byte by byte or patched from a written file: absurd
 // lengths are refused with their offset before anything is allocated, and files without a
@@ -37,15 +38,6 @@ function walk(bytes: Uint8Array): { offset: number; opcode: number; length: numb
   return out;
 }
 
-async function readAll(rec: McapRecording): Promise<{ messages: McapMessage[]; error: unknown }> {
-  const messages: McapMessage[] = [];
-  try {
-    for await (const m of rec.readMessages()) messages.push(m);
-  } catch (error) {
-    return { messages, error };
-  }
-  return { messages, error: undefined };
-}
 
 async function smallFile(options: Parameters<typeof McapBuilder.create>[0] = {}, count = 20, payload = 64): Promise<Uint8Array> {
   const b = await McapBuilder.create(options);
@@ -74,7 +66,7 @@ describe('absurd lengths are refused before allocation', () => {
     const file = cat(MAGIC, HEADER, chunk(400n * 1024n * 1024n, 'zstd', new Uint8Array(32)));
     const { rec, messages, error } = await withoutHugeAllocation(async () => {
       const rec = await openMcap(file, { maxRecordBytes: 1 << 20, decompressHandlers: { zstd } });
-      return { rec, ...(await readAll(rec)) };
+      return { rec, ...(await readUntilError(rec)) };
     });
     expect(messages).toEqual([]);
     expect(error).toBeInstanceOf(McapFormatError);
@@ -88,7 +80,7 @@ describe('absurd lengths are refused before allocation', () => {
     const zstd = vi.fn((d: Uint8Array) => d);
     const file = cat(MAGIC, HEADER, chunk(1n << 40n, 'zstd', new Uint8Array(32)));
     const rec = await openMcap(file, { decompressHandlers: { zstd } });
-    const { error } = await withoutHugeAllocation(() => readAll(rec));
+    const { error } = await withoutHugeAllocation(() => readUntilError(rec));
     expect((error as McapFormatError).offset).toBe(8 + HEADER.length);
     expect((error as Error).message).toMatch(/uncompressed size of 1099511627776 bytes, beyond the cap of 512\.0 MiB/);
     expect(zstd).not.toHaveBeenCalled();
@@ -98,7 +90,7 @@ describe('absurd lengths are refused before allocation', () => {
     const at = 8 + HEADER.length;
     const file = cat(MAGIC, HEADER, record(0x05, new Uint8Array(30), 1n << 40n));
     const rec = await withoutHugeAllocation(() => openMcap(file));
-    const { error } = await readAll(rec);
+    const { error } = await readUntilError(rec);
     expect((error as McapFormatError).offset).toBe(at);
     expect((error as Error).message).toMatch(/unexpected end of file: the Message record declares 1099511627776 content bytes but only 30 remain/);
   });
@@ -107,11 +99,11 @@ describe('absurd lengths are refused before allocation', () => {
     const at = 8 + HEADER.length;
     const file = cat(MAGIC, HEADER, record(0x80, new Uint8Array(4096)), record(0x0f, u32(0)), record(0x02, new Uint8Array(20)), MAGIC);
     const rec = await openMcap(file, { maxRecordBytes: 1024 });
-    const { error } = await readAll(rec);
+    const { error } = await readUntilError(rec);
     expect((error as McapFormatError).offset).toBe(at);
     expect((error as Error).message).toMatch(/unknown opcode 0x80 record declares 4096 bytes, beyond the cap of 1024 bytes/);
     // The same file under the default cap is fine (an unknown record is skipped).
-    expect((await readAll(await openMcap(file))).error).toBeUndefined();
+    expect((await readUntilError(await openMcap(file))).error).toBeUndefined();
   });
 
   test('an indexed file whose chunk record (not its index) claims 1 TiB: refused at the chunk before decompression', async () => {
@@ -121,7 +113,7 @@ describe('absurd lengths are refused before allocation', () => {
     const lz4 = vi.fn((d: Uint8Array) => d);
     const rec = await openMcap(file, { decompressHandlers: { lz4 } });
     expect(rec.mode).toBe('indexed');
-    const { messages, error } = await withoutHugeAllocation(() => readAll(rec));
+    const { messages, error } = await withoutHugeAllocation(() => readUntilError(rec));
     expect(messages).toEqual([]);
     expect(error).toBeInstanceOf(McapFormatError);
     expect((error as McapFormatError).offset).toBe(chunkAt);
@@ -134,7 +126,7 @@ describe('absurd lengths are refused before allocation', () => {
     const chunkAt = walk(file).find((r) => r.opcode === 0x06)!.offset;
     const rec = await openMcap(file, { maxRecordBytes: 16 * 1024 });
     expect(rec.mode).toBe('streamed'); // the index itself lists the oversize chunk
-    const { messages, error } = await readAll(rec);
+    const { messages, error } = await readUntilError(rec);
     expect(messages).toEqual([]);
     expect((error as McapFormatError).offset).toBe(chunkAt);
     expect((error as Error).message).toMatch(/beyond the cap of 16384 bytes/);
@@ -145,7 +137,7 @@ describe('absurd lengths are refused before allocation', () => {
     const chunkAt = walk(file).find((r) => r.opcode === 0x06)!.offset;
     const v = new DataView(file.buffer, file.byteOffset);
     v.setBigUint64(chunkAt + 9 + 16, v.getBigUint64(chunkAt + 9 + 16, true) + 10n, true);
-    const { error } = await readAll(await openMcap(file));
+    const { error } = await readUntilError(await openMcap(file));
     expect((error as McapFormatError).offset).toBe(chunkAt);
     expect((error as Error).message).toMatch(/decompressed to \d+ bytes instead of the declared \d+/);
   });
@@ -169,7 +161,7 @@ describe('files without a usable index', () => {
     expect(rec.problems[0].message).toMatch(/not indexed/);
     expect(rec.channels.map((c) => [c.topic, c.messageCount])).toEqual([['/a', 13], ['/b', 7]]);
     expect(rec.timeRange).toEqual({ startNs: 1000n, endNs: 1019n });
-    const { messages, error } = await readAll(rec);
+    const { messages, error } = await readUntilError(rec);
     expect(error).toBeUndefined();
     expect(messages.map((m) => m.logTime)).toEqual(Array.from({ length: 20 }, (_, i) => BigInt(1000 + i)));
   });
@@ -179,7 +171,7 @@ describe('files without a usable index', () => {
     const rec = await openMcap(file);
     expect(rec.mode).toBe('streamed');
     expect(rec.problems[0].message).toMatch(/no chunk indexes/);
-    expect((await readAll(rec)).messages).toHaveLength(20);
+    expect((await readUntilError(rec)).messages).toHaveLength(20);
   });
 
   test('a summary with an absurd chunk index: falls back to streaming, which reads every message', async () => {
@@ -197,7 +189,7 @@ describe('files without a usable index', () => {
     const rec = await openMcap(file);
     expect(rec.mode).toBe('streamed');
     expect(rec.problems[0].message).toMatch(/chunk index for byte offset \d+ declares 1099511627776 uncompressed bytes/);
-    const { messages, error } = await readAll(rec);
+    const { messages, error } = await readUntilError(rec);
     expect(error).toBeUndefined();
     expect(messages).toHaveLength(20);
   });
