@@ -376,13 +376,15 @@ export class TilesLayer implements Layer {
     const g = this.#gpu!;
     const e = frame.camera.eye;
     const r = Math.hypot(e[0], e[1], e[2]) || 1;
-    const up = [e[0] / r, e[1] / r, e[2] / r];
-    let east = [-up[1], up[0], 0];
-    const el = Math.hypot(east[0], east[1]) || 1;
-    east = [east[0] / el, east[1] / el, 0];
-    const north = [up[1] * east[2] - up[2] * east[1], up[2] * east[0] - up[0] * east[2], up[0] * east[1] - up[1] * east[0]];
+    // Scalars only: this runs every frame.
+    const ux = e[0] / r, uy = e[1] / r, uz = e[2] / r;
+    const el = Math.hypot(uy, ux) || 1;
+    const ex = -uy / el, ey = ux / el; // east (horizontal)
+    const nx = -uz * ey, ny = uz * ex, nz = ux * ey - uy * ex; // north = up × east
     const l = this.#light;
-    for (let k = 0; k < 3; k++) l[k] = up[k] * 0.75 + east[k] * 0.5 - north[k] * 0.45;
+    l[0] = ux * 0.75 + ex * 0.5 - nx * 0.45;
+    l[1] = uy * 0.75 + ey * 0.5 - ny * 0.45;
+    l[2] = uz * 0.75 - nz * 0.45;
     const n = Math.hypot(l[0], l[1], l[2]);
     l[0] /= n;
     l[1] /= n;

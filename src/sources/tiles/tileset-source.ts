@@ -57,8 +57,8 @@ export class TilesetSource implements TileStream {
   readonly #failed = new Set<string>();
   /** Problems found in the tileset itself, told to every listener when it joins. */
   readonly #openIssues: Array<[string, string]> = [];
-  #viewDir = [0, 0, -1];
-  #eye = [0, 0, 0];
+  readonly #viewDir = [0, 0, -1];
+  readonly #eye = new Float64Array(3);
   readonly #sseView: SseView = { heightPx: 1, fovY: 1, horizonDensity: 0, horizonStrength: 0 };
   /** Every request ends as exactly one of completed, cancelled or failed; `inFlight` are the rest. */
   #counts = { requested: 0, completed: 0, cancelled: 0, failed: 0, inFlight: 0, unloaded: 0 };
@@ -208,13 +208,15 @@ export class TilesetSource implements TileStream {
   update(camera: CameraMatrices): void {
     const ts = this.#tileset as unknown as { doUpdate(v: unknown): void; selectedTiles: LoadersTile[]; _emptyTiles: LoadersTile[] };
     const v = camera.view;
-    this.#viewDir = [-v[2], -v[6], -v[10]];
+    this.#viewDir[0] = -v[2];
+    this.#viewDir[1] = -v[6];
+    this.#viewDir[2] = -v[10];
     const alt = ecefToGeodetic(camera.eye[0], camera.eye[1], camera.eye[2]).height;
     this.#sseView.heightPx = camera.height;
     this.#sseView.fovY = camera.fovY;
     this.#sseView.horizonDensity = this.#opts.horizonDensity * horizonFactor(this.#viewDir, camera.eye, alt);
     this.#sseView.horizonStrength = this.#opts.horizonFactor;
-    this.#eye = [camera.eye[0], camera.eye[1], camera.eye[2]];
+    this.#eye.set(camera.eye);
     ts.doUpdate(this.#viewport.update(camera));
     this.#peakMemoryBytes = Math.max(this.#peakMemoryBytes, this.memoryBytes);
     // Relax the coarsening while there is room again.
