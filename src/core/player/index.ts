@@ -9,3 +9,5 @@ export * from './time-search.js';
 export * from './latest-state.js';
 export * from './scene-entity-store.js';
 export * from './render-keys.js';
+export * from './stream-loader.js';
+export * from './player.js';

@@ -7,3 +7,4 @@ export type { TfStatus, TfStatusCode, TfSetResult, TfStatusSeverity } from './st
 export * from './buffer.js';
 export * from './ecef.js';
 export * from './ingest.js';
+export * from './anchor.js';

@@ -16,10 +16,8 @@ export function recordingMessageSource(
     timeRange: recording.timeRange,
     async *readMessages({ topics, startNs, endNs }): AsyncIterable<TimedMessage> {
       for await (const m of recording.readMessages({ topics, startNs, endNs })) {
-        const r = decoder.decode(
-          { topic: m.topic, messageEncoding: m.channel.messageEncoding, schemaName: m.channel.schemaName, schemaEncoding: m.channel.schemaEncoding, schema: m.channel.schema },
-          m.data,
-        );
+        // The channel object itself is the decoder's cache key: one schema parse per channel.
+        const r = decoder.decode(m.channel, m.data);
         if (r.status === 'ok') yield { topic: m.topic, logTime: m.logTime, message: r.message };
         else if (r.status === 'error') opts.onError?.(m.topic, r.reason);
       }
