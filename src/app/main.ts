@@ -7,6 +7,8 @@ import { createSceneRenderer } from '../scenes/mount';
 import { eyeAltitude } from '../core/camera';
 import { formatLayerStats, formatStats } from './stats-text';
 import { showNoWebGPU } from './no-webgpu';
+import { RobotPanel } from './robot/robot-panel';
+import { parseMapOrigin } from '../core/player/world-anchor';
 
 // The viewer: a full-window canvas, a control panel and live stats, over the public API only.
 
@@ -15,11 +17,14 @@ interface Probe {
   framesDrawn: number;
   stats: unknown;
   renderer?: Renderer;
+  robot?: RobotPanel;
 }
 const probe: Probe = { ready: false, framesDrawn: 0, stats: null };
 (window as unknown as { __worldframe: Probe }).__worldframe = probe;
 
 const DEFAULT_SCENE = 'helsinki';
+/** npm run build:demo-recording: a robot driving the streets of the default scene. */
+const DEMO_RECORDING = '/demo-tiles/demo-recording/helsinki-drive.cdr.mcap';
 const query = new URLSearchParams(location.search);
 // ?tiles=<url> opens any 3D Tiles tileset; ?key= alone opens Google Photorealistic 3D Tiles.
 const implied = query.has('tiles') ? 'tiles-sample' : query.has('key') ? 'google' : DEFAULT_SCENE;
@@ -85,6 +90,17 @@ async function main(): Promise<void> {
   pane.addBinding(look, 'exposure', { min: 0.05, max: 8, step: 0.01 }).on('change', (ev) => renderer.setExposure(ev.value));
   const debug = pane.addFolder({ title: 'Debug', expanded: false });
   debug.addButton({ title: 'Simulate GPU device loss' }).on('click', () => renderer.forceDeviceLoss());
+
+  // Robot data: ?recording=<url> opens one; the default scene opens the demo drive unless
+  // ?norecording; ?origin=lat,lng,alt,heading anchors the fixed frame by hand.
+  const robot = new RobotPanel(renderer, document.body, {
+    userOrigin: parseMapOrigin(query.get('origin')),
+    fixedFrame: query.get('fixed') ?? undefined,
+  });
+  probe.robot = robot;
+  if (query.has('ws')) robot.connect(query.get('ws')!);
+  const recording = query.has('ws') ? null : query.get('recording') ?? (sceneName === DEFAULT_SCENE && !query.has('url') && !query.has('norecording') ? DEMO_RECORDING : null);
+  if (recording) await robot.open(new URL(recording, location.href).href);
 }
 
 void main();

@@ -135,3 +135,11 @@ describe('Player', () => {
     expect(p.stats.errors.length).toBeGreaterThan(0);
   });
 });
+
+describe('densityBins', () => {
+  test('counts per equal slice, the end time in the last bin, outside times ignored', async () => {
+    const { densityBins } = await import('../../src/core/player/density');
+    expect([...densityBins([0n, 1n, 5n, 9n, 10n, 11n, -1n], 0n, 10n, 2)]).toEqual([2, 3]);
+    expect([...densityBins([3n, 3n], 3n, 3n, 4)]).toEqual([2, 0, 0, 0]);
+  });
+});

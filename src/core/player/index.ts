@@ -11,3 +11,6 @@ export * from './scene-entity-store.js';
 export * from './render-keys.js';
 export * from './stream-loader.js';
 export * from './player.js';
+export * from './world-anchor.js';
+export * from './density.js';
+export * from './live-state.js';

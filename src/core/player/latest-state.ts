@@ -32,8 +32,17 @@ export class LatestStateIndex {
     return i < 0 ? undefined : this.topics.get(topic)![i];
   }
 
+  /** Messages with s <= logTime <= e, in time order. */
+  between(topic: string, s: Time, e: Time): TimedMessage[] {
+    const list = this.topics.get(topic);
+    if (!list) return [];
+    return list.slice(lastIndexAtOrBefore(list, s - 1n, byLogTime) + 1, lastIndexAtOrBefore(list, e, byLogTime) + 1);
+  }
+
   /** Log times of the topic, sorted (for render keys). */
   times(topic: string): Time[] { return (this.topics.get(topic) ?? []).map(byLogTime); }
+
+  topicNames(): string[] { return [...this.topics.keys()]; }
 
   count(topic: string): number { return this.topics.get(topic)?.length ?? 0; }
   clear(): void { this.topics.clear(); }

@@ -7,7 +7,7 @@
 //    decoded, through the byte-budgeted batch cache, so scrubbing back re-uses them.
 // Time only moves through tick()/seek(); a view asks `keys.update(t)` whether to draw at all.
 
-import type { CanonicalMessage, Time } from '../messages/index.js';
+import type { CanonicalMessage, GnssFix, Time } from '../messages/index.js';
 import { TfBuffer } from '../tf/buffer.js';
 import { ingestFrameTransforms } from '../tf/ingest.js';
 import { DecodedBatchCache } from './batch-cache.js';
@@ -64,6 +64,8 @@ export class Player {
   private readonly prefetchNs: Time;
   /** Log times per preloaded topic, in order: render keys and the density strip. */
   private readonly times = new Map<string, Time[]>();
+  /** Log times of every TF message (all TF topics), in order. */
+  private readonly tfTimes: Time[] = [];
   private readonly errors: string[] = [];
   private preloadCount = 0;
   private preloadedUntil: Time | undefined;
@@ -129,7 +131,8 @@ export class Player {
 
   /** Streamed messages in (t - windowNs, t], oldest first: decay displays. */
   window(topic: string, windowNs: Time = this.decayNs, t: Time = this.timeNs): TimedMessage[] {
-    return this.loader.cached(topic, windowNs > 0n ? t - windowNs + 1n : t, t);
+    const s = windowNs > 0n ? t - windowNs + 1n : t;
+    return this.streamTopics.includes(topic) ? this.loader.cached(topic, s, t) : this.state.between(topic, s, t);
   }
 
   /** Log times of a preloaded topic (density strip, render keys). */
@@ -151,6 +154,24 @@ export class Player {
       return `${this.window(topic, this.decayNs, t)[0]?.logTime ?? -1n}:${latest}`;
     };
   }
+
+  /** Up to `max` GNSS fixes spread evenly over the recording (anchoring). */
+  gnssFixes(max: number): GnssFix[] {
+    const out: GnssFix[] = [];
+    for (const topic of this.preloadTopics) {
+      const times = this.topicTimes(topic);
+      if (!times.length || this.state.latestAt(topic, times[0])?.message.kind !== 'gnss-fix') continue;
+      const step = Math.max(1, Math.floor(times.length / max));
+      for (let i = 0; i < times.length && out.length < max; i += step) {
+        const m = this.state.latestAt(topic, times[i])?.message;
+        if (m?.kind === 'gnss-fix') out.push(m);
+      }
+    }
+    return out;
+  }
+
+  /** Fingerprint of the TF tree's state at t: the number of TF messages at or before it. */
+  tfFingerprint(t: Time): string { return `${countAtOrBefore(this.tfTimes, t)}:${this.preloadCount}:${this.tf.structureVersion}`; }
 
   private request(t: Time): void {
     if (!this.streamTopics.length) return;
@@ -181,7 +202,9 @@ export class Player {
     } catch (err) {
       this.error(`preload stopped: ${err instanceof Error ? err.message : String(err)}`);
     }
-    for (const list of this.times.values()) list.sort((a, b) => (a < b ? -1 : a > b ? 1 : 0));
+    const order = (a: Time, b: Time) => (a < b ? -1 : a > b ? 1 : 0);
+    for (const list of this.times.values()) list.sort(order);
+    this.tfTimes.sort(order);
     this.preloadedUntil = range.endNs;
     onProgress?.(range.endNs);
   }
@@ -192,7 +215,7 @@ export class Player {
     if (!this.times.has(m.topic)) this.times.set(m.topic, list);
     list.push(m.logTime);
     const msg: CanonicalMessage = m.message;
-    if (msg.kind === 'frame-transforms') ingestFrameTransforms(this.tf, msg);
+    if (msg.kind === 'frame-transforms') { ingestFrameTransforms(this.tf, msg); this.tfTimes.push(m.logTime); }
     else if (msg.kind === 'scene-update') this.entities.ingest(m.logTime, msg);
     else this.state.add(m);
   }

@@ -29,22 +29,47 @@ const lineFragment = tgpu.fragmentFn({
   return { color: d.vec4f(i.color, 0), mask: d.vec4f(0) };
 });
 
+function interleave(lines: LineSet): Float32Array<ArrayBuffer> {
+  const n = lines.positions.length / 3;
+  const data = new Float32Array(n * 6);
+  for (let i = 0; i < n; i++) {
+    data.set(lines.positions.subarray(i * 3, i * 3 + 3), i * 6);
+    data.set(lines.colors.subarray(i * 3, i * 3 + 3), i * 6 + 3);
+  }
+  return data;
+}
+
 export class LineLayer implements Layer {
   readonly #clip = new Float32Array(16);
-  #gpu: { ctx: LayerContext; draw: (pass: GPURenderPassEncoder) => void; clip: GPUBuffer } | undefined;
+  #gpu: {
+    ctx: LayerContext; clip: GPUBuffer; vertices: GPUBuffer; capacity: number;
+    draw: (pass: GPURenderPassEncoder, vertices: GPUBuffer, n: number) => void;
+  } | undefined;
+  #lines: LineSet;
+  #ecefFromLocal: ArrayLike<number>;
+  #dirty = true;
 
-  constructor(readonly id: string, readonly lines: LineSet, readonly ecefFromLocal: ArrayLike<number>) {}
+  constructor(readonly id: string, lines: LineSet, ecefFromLocal: ArrayLike<number>) {
+    this.#lines = lines;
+    this.#ecefFromLocal = ecefFromLocal;
+  }
+
+  get lines(): LineSet { return this.#lines; }
+  get ecefFromLocal(): ArrayLike<number> { return this.#ecefFromLocal; }
+
+  /** Replaces the segments (and optionally the frame); uploaded with the next frame. */
+  setLines(lines: LineSet, ecefFromLocal: ArrayLike<number> = this.#ecefFromLocal): void {
+    this.#lines = lines;
+    this.#ecefFromLocal = ecefFromLocal;
+    this.#dirty = true;
+    this.#gpu?.ctx.requestRender();
+  }
 
   attach(ctx: LayerContext): void {
     const { device, root, resources } = ctx;
-    const n = this.lines.positions.length / 3;
-    const data = new Float32Array(n * 6);
-    for (let i = 0; i < n; i++) {
-      data.set(this.lines.positions.subarray(i * 3, i * 3 + 3), i * 6);
-      data.set(this.lines.colors.subarray(i * 3, i * 3 + 3), i * 6 + 3);
-    }
-    const vertices = resources.buffer(device, { label: `${this.id}-lines`, size: Math.max(data.byteLength, 16), usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
-    device.queue.writeBuffer(vertices, 0, data);
+    const capacity = Math.max(this.#lines.positions.byteLength * 2, 16);
+    const vertices = resources.buffer(device, { label: `${this.id}-lines`, size: capacity, usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
+    this.#dirty = true;
     const clip = resources.buffer(device, { label: `${this.id}-clip`, size: 64, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     const pipeline = root.createRenderPipeline({
       attribs: lineVertexLayout.attrib,
@@ -57,9 +82,8 @@ export class LineLayer implements Layer {
     });
     const bindGroup = root.createBindGroup(lineLayout, { clip });
     this.#gpu = {
-      ctx,
-      clip,
-      draw: (pass) => pipeline.with(pass).with(lineVertexLayout, vertices).with(bindGroup).draw(n),
+      ctx, clip, vertices, capacity,
+      draw: (pass, v, n) => pipeline.with(pass).with(lineVertexLayout, v).with(bindGroup).draw(n),
     };
     ctx.hook('scene', (pass, frame) => this.#record(pass, frame));
   }
@@ -71,8 +95,20 @@ export class LineLayer implements Layer {
   #record(pass: GPURenderPassEncoder, frame: FrameInfo): void {
     const g = this.#gpu;
     if (!g) return;
-    frame.clipFromLocal(this.ecefFromLocal, this.#clip);
+    const n = this.#lines.positions.length / 3;
+    if (this.#dirty) {
+      const data = interleave(this.#lines);
+      if (data.byteLength > g.capacity) {
+        g.ctx.resources.release(g.vertices);
+        g.capacity = data.byteLength * 2;
+        g.vertices = g.ctx.resources.buffer(g.ctx.device, { label: `${this.id}-lines`, size: g.capacity, usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
+      }
+      g.ctx.device.queue.writeBuffer(g.vertices, 0, data);
+      this.#dirty = false;
+    }
+    if (n === 0) return;
+    frame.clipFromLocal(this.#ecefFromLocal, this.#clip);
     g.ctx.device.queue.writeBuffer(g.clip, 0, this.#clip);
-    g.draw(pass);
+    g.draw(pass, g.vertices, n);
   }
 }

@@ -104,6 +104,13 @@ export async function openIndexed(
     timeRange = { startNs: s, endNs: e };
   }
 
+  const metadata = new Map<string, ReadonlyMap<string, string>>();
+  try {
+    for await (const m of reader.readMetadata()) metadata.set(m.name, m.metadata);
+  } catch (e) {
+    problems.push({ severity: 'warning', message: `metadata records could not be read: ${errorMessage(e)}` });
+  }
+
   async function* readMessages(opts: ReadMessagesOptions = {}) {
     try {
       for await (const m of reader.readMessages({
@@ -128,6 +135,7 @@ export async function openIndexed(
     topics: summarizeTopics(channels),
     timeRange,
     messageCount: statistics ? Number(statistics.messageCount) : totalCount(channels),
+    metadata,
     problems,
     readMessages,
   };

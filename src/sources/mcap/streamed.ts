@@ -17,6 +17,7 @@ export async function openStreamed(
   const schemas = new Map<number, Schema>();
   const channelRecords = new Map<number, Channel>();
   const counts = new Map<number, number>();
+  const metadata = new Map<string, ReadonlyMap<string, string>>();
   let start: bigint | undefined, end: bigint | undefined;
   let failure: McapFormatError | undefined;
 
@@ -26,6 +27,7 @@ export async function openStreamed(
         case 'Header': header = { profile: record.profile, library: record.library }; break;
         case 'Schema': schemas.set(record.id, record); break;
         case 'Channel': channelRecords.set(record.id, record); break;
+        case 'Metadata': metadata.set(record.name, record.metadata); break;
         case 'Message':
           counts.set(record.channelId, (counts.get(record.channelId) ?? 0) + 1);
           if (start === undefined || record.logTime < start) start = record.logTime;
@@ -72,6 +74,7 @@ export async function openStreamed(
     topics: summarizeTopics(channels),
     timeRange: start !== undefined && end !== undefined ? { startNs: start, endNs: end } : undefined,
     messageCount: failure ? undefined : [...counts.values()].reduce((a, b) => a + b, 0),
+    metadata,
     problems,
     readMessages,
   };

@@ -68,6 +68,8 @@ export interface McapRecording {
   /** Log-time range of the messages; undefined when there are none. */
   readonly timeRange: { startNs: bigint; endNs: bigint } | undefined;
   readonly messageCount: number | undefined;
+  /** Metadata records by name (e.g. a map origin a recorder wrote); read once at open. */
+  readonly metadata: ReadonlyMap<string, ReadonlyMap<string, string>>;
   /**
    * Things the user should see: a summary that could not be used, a truncated file. An
    * 'error' here is raised again by readMessages when it reaches that point.

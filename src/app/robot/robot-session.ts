@@ -1,0 +1,120 @@
+// A recording opened in the viewer: the player ticked from the page's frame loop, its TF frames
+// drawn on the globe through the world anchor, and a repaint only when a render key moves (a
+// paused or idle view costs no frames). Also the public API the end-to-end tests check TF by.
+
+import type { MapOrigin } from '../../core/tf/anchor';
+import { resolveWorldAnchor, mapOriginFromMetadata, type WorldAnchorResult } from '../../core/player/world-anchor';
+import type { Renderer } from '../../engine/renderer';
+import { TfFramesView } from './tf-frames-view';
+import { openRecordingPlayer, type RecordingPlayer } from '../../sources/mcap/recording-player';
+import type { McapInput } from '../../sources/mcap/open';
+
+export interface RobotSessionOptions {
+  userOrigin?: MapOrigin;
+  fixedFrame?: string;
+  autoplay?: boolean;
+  loop?: boolean;
+  /** Readable problems: a broken file, a topic that cannot be decoded, no anchor. */
+  onStatus?: (message: string) => void;
+  onProgress?: (text: string) => void;
+}
+
+/** Metadata record a recorder may write to say where its map frame is. */
+export const MAP_ORIGIN_METADATA = 'worldframe.map_origin';
+
+export class RobotSession {
+  readonly frames: TfFramesView;
+  #raf = 0;
+  #last = 0;
+  #disposed = false;
+  #listeners = new Set<() => void>();
+
+  private constructor(
+    readonly renderer: Renderer,
+    readonly data: RecordingPlayer,
+    readonly world: WorldAnchorResult | undefined,
+  ) {
+    this.frames = new TfFramesView(renderer);
+    this.frames.world = world;
+    this.player.keys.register('tf', (t) => this.player.tfFingerprint(t));
+  }
+
+  static async open(input: McapInput, renderer: Renderer, opts: RobotSessionOptions = {}): Promise<RobotSession> {
+    const status = (m: string) => opts.onStatus?.(m);
+    opts.onProgress?.('opening the recording…');
+    const data = await openRecordingPlayer(input, { loop: opts.loop ?? true, onError: status });
+    for (const p of data.recording.problems) status(`${data.recording.description}: ${p.message}`);
+    for (const t of data.topics) if (t.skipReason) status(`${t.topic} skipped: ${t.skipReason}`);
+    const range = data.recording.timeRange;
+    await data.player.preload((until) => {
+      if (range && range.endNs > range.startNs) {
+        opts.onProgress?.(`reading TF and state… ${Math.round((Number(until - range.startNs) / Number(range.endNs - range.startNs)) * 100)}%`);
+      }
+    });
+    const world = resolveWorldAnchor(data.player, {
+      userOrigin: opts.userOrigin, fixedFrame: opts.fixedFrame,
+      metadataOrigin: mapOriginFromMetadata(data.recording.metadata.get(MAP_ORIGIN_METADATA)),
+    });
+    if ('reason' in world) status(`${data.recording.description}: robot content cannot be placed: ${world.reason}`);
+    const session = new RobotSession(renderer, data, 'reason' in world ? undefined : world);
+    opts.onProgress?.('');
+    session.#refresh();
+    if (opts.autoplay ?? true) session.play();
+    return session;
+  }
+
+  get player() { return this.data.player; }
+  get fixedFrame(): string | undefined { return this.world?.fixedFrame; }
+
+  play(): void { this.player.clock.play(); this.#loop(); this.#emit(); }
+  pause(): void { this.player.clock.pause(); this.#emit(); }
+  setSpeed(s: number): void { this.player.clock.speed = s; this.#emit(); }
+  async seek(tNs: bigint): Promise<void> {
+    this.player.seek(tNs);
+    this.#refresh();
+    await this.player.settled();
+    this.#refresh();
+  }
+
+  /** Called on any change of time or play state (the timeline redraws from it). */
+  onChange(fn: () => void): () => void { this.#listeners.add(fn); return () => this.#listeners.delete(fn); }
+
+  /**
+   * ECEF position (f64, metres) of a TF frame's origin at t (default: the playhead), through
+   * the world anchor; undefined when the frame cannot be placed.
+   */
+  frameEcef(frame: string, tNs: bigint = this.player.timeNs): [number, number, number] | undefined {
+    return this.frames.frameEcef(this.player.tf, frame, tNs);
+  }
+
+  dispose(): void {
+    this.#disposed = true;
+    cancelAnimationFrame(this.#raf);
+    this.frames.dispose();
+    this.#listeners.clear();
+  }
+
+  #loop(): void {
+    if (this.#raf || this.#disposed) return;
+    this.#last = performance.now();
+    const step = (now: number) => {
+      this.#raf = 0;
+      if (this.#disposed) return;
+      this.player.tick(now - this.#last);
+      this.#last = now;
+      this.#refresh();
+      this.#emit();
+      if (this.player.clock.playing) this.#raf = requestAnimationFrame(step);
+    };
+    this.#raf = requestAnimationFrame(step);
+  }
+
+  /** Rebuilds what changed at the playhead; the layer's setLines asks for the frame. */
+  #refresh(): void {
+    const u = this.player.keys.update(this.player.timeNs);
+    if (!u.changed || !this.world) return;
+    if (u.changedLayers.includes('tf')) this.frames.update(this.player.tf, this.player.timeNs);
+  }
+
+  #emit(): void { for (const fn of this.#listeners) fn(); }
+}
