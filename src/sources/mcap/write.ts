@@ -161,6 +161,11 @@ export class McapBuilder {
     });
   }
 
+  /** A Metadata record (name + string map), indexed in the summary. */
+  async addMetadata(name: string, metadata: Record<string, string>): Promise<void> {
+    await this.writer.addMetadata({ name, metadata: new Map(Object.entries(metadata)) });
+  }
+
   /** Closes the file (summary, footer) and returns its bytes. */
   async finish(): Promise<Uint8Array> {
     await this.writer.end();
