@@ -149,6 +149,9 @@ describe('npm start: the viewer in headless Chromium', () => {
     });
 
     it('repaints on demand: idle draws nothing, a wheel over the canvas draws', async () => {
+      // The default scene plays the demo recording; paused, nothing may move.
+      await page.waitForFunction(() => (window as unknown as { __worldframe?: { robot?: { session?: unknown } } }).__worldframe?.robot?.session !== undefined, null, { timeout: READY_TIMEOUT_MS });
+      await page.evaluate(() => (window as unknown as { __worldframe: { robot: { session: { pause(): void } } } }).__worldframe.robot.session.pause());
       // Loading may still cause frames after ready; the view must settle.
       expect(await waitForIdle(page, 1000, 30_000), `framesDrawn never stopped changing${explain(errors)}`).toBe(true);
       const idleStart = await framesDrawn(page);
