@@ -16,3 +16,4 @@ export declare function ensureDeps(): Promise<void>;
 export declare function build(): Promise<void>;
 export declare function ensureChromium(): Promise<void>;
 export declare function ensureDemoTiles(): Promise<void>;
+export declare function ensureDemoRecording(): Promise<void>;

@@ -101,9 +101,20 @@ export async function ensureDemoTiles() {
   if (code !== 0) throw new StepError(`npm run build:demo-tiles failed (exit ${code})`, code);
 }
 
+/** Generates the Helsinki demo drive (MCAP in CDR and protobuf, robot URDF) when it is missing. */
+export async function ensureDemoRecording() {
+  const dir = path.join(repoRoot, 'assets', 'generated', 'demo-recording');
+  const files = ['helsinki-drive.cdr.mcap', 'helsinki-drive.protobuf.mcap', path.join('robot', 'urdf', 'worldframe_demo.urdf')];
+  if (files.every((f) => existsSync(path.join(dir, f)))) return;
+  say('the Helsinki demo recording is missing: building it (npm run build:demo-recording)');
+  const code = await run('npm', ['run', '--silent', 'build:demo-recording']);
+  if (code !== 0) throw new StepError(`npm run build:demo-recording failed (exit ${code})`, code);
+}
+
 /** Builds the viewer into dist/ with `npx vite build`. */
 export async function build() {
   await ensureDemoTiles();
+  await ensureDemoRecording();
   // The viewer and the harness (dist/), then the library bundle (dist-lib/).
   for (const args of [['vite', 'build'], ['vite', 'build', '-c', 'vite.lib.config.ts']]) {
     const code = await run('npx', args);
