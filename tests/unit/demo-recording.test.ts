@@ -116,7 +116,7 @@ test('the metadata anchors map at the scene centre and carries the robot descrip
   for (const bytes of [rec.cdr, rec.protobuf]) {
     const md = (await summaryOf(bytes)).metadata;
     const origin = md.get('worldframe.map_origin')!;
-    expect([origin.get('latitude'), origin.get('longitude'), origin.get('altitude'), origin.get('heading')]).toEqual(['60.1699', '24.9469', '25.7', '0']);
+    expect([origin.get('latitude'), origin.get('longitude'), origin.get('altitude'), origin.get('yaw')]).toEqual(['60.1699', '24.9469', '25.7', '0']);
     const urdf = md.get('robot_description')!.get('urdf')!;
     expect(cdr.find((m) => m.topic === '/robot_description')!.message).toEqual({ kind: 'robot-description', urdf });
     expect(md.get('worldframe.recording')!.get('attribution')).toContain('© OpenStreetMap contributors');

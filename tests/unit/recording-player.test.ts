@@ -21,7 +21,7 @@ async function drive(): Promise<Uint8Array> {
   const fix = await b.addChannel({ topic: '/gnss', encoding: 'cdr', schemaName: 'sensor_msgs/msg/NavSatFix' });
   const cloud = await b.addChannel({ topic: '/points', encoding: 'cdr', schemaName: 'sensor_msgs/msg/PointCloud2' });
   const chatter = await b.addChannel({ topic: '/chatter', encoding: 'cdr', schemaName: 'std_msgs/msg/String' });
-  await b.addMetadata('worldframe.map_origin', { lat: '60.1699', lng: '24.9469', altitude: '25.7', heading: '90' });
+  await b.addMetadata('worldframe.map_origin', { latitude: '60.1699', longitude: '24.9469', altitude: '25.7', yaw: '0' });
   const tr = (parent: string, child: string, t: bigint, x: number, y: number, z: number) => ({
     header: { stamp: stamp(t), frame_id: parent }, child_frame_id: child,
     transform: { translation: { x, y, z }, rotation: { x: 0, y: 0, z: 0, w: 1 } },

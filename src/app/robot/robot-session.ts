@@ -42,7 +42,11 @@ export class RobotSession {
   static async open(input: McapInput, renderer: Renderer, opts: RobotSessionOptions = {}): Promise<RobotSession> {
     const status = (m: string) => opts.onStatus?.(m);
     opts.onProgress?.('opening the recording…');
-    const data = await openRecordingPlayer(input, { loop: opts.loop ?? true, onError: status });
+    const data = await openRecordingPlayer(input, {
+      loop: opts.loop ?? true, onError: status,
+      // Only a file without a usable index needs a full pass at open; it reports here.
+      onProgress: (read, total) => opts.onProgress?.(`indexing… ${Math.round((read / Math.max(1, total)) * 100)}%`),
+    });
     for (const p of data.recording.problems) status(`${data.recording.description}: ${p.message}`);
     for (const t of data.topics) if (t.skipReason) status(`${t.topic} skipped: ${t.skipReason}`);
     const range = data.recording.timeRange;

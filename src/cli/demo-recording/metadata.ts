@@ -19,9 +19,9 @@ export function metadataRecords(c: Content): Record<string, Record<string, strin
       latitude: String(MAP_ORIGIN.lat),
       longitude: String(MAP_ORIGIN.lng),
       altitude: String(MAP_ORIGIN.alt),
-      heading: String(MAP_ORIGIN.heading),
+      yaw: String(MAP_ORIGIN.yaw),
       frame_id: 'map',
-      convention: 'ENU at (latitude, longitude, altitude): x east, y north, z up, rotated by heading (degrees counter-clockwise about up; 0: x = east); altitude in metres above the WGS84 ellipsoid',
+      convention: 'ENU at (latitude, longitude, altitude): x east, y north, z up, rotated by yaw (degrees counter-clockwise about up; 0: x = east); altitude in metres above the WGS84 ellipsoid',
       note: 'map z = 0 is the flat street-level ground of the Helsinki demo tileset (8 m N2000 + 17.7 m geoid)',
     },
     robot_description: {

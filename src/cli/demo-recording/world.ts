@@ -11,7 +11,7 @@ import { GROUND_ELLIPSOID_HEIGHT_M } from '../demo-tiles/site.js';
 import type { Ring } from '../demo-tiles/rings.js';
 
 /** `map` = ENU at the scene centre (src/scenes/helsinki.ts) on the flat ground; x east, y north. */
-export const MAP_ORIGIN = { lat: 60.1699, lng: 24.9469, alt: GROUND_ELLIPSOID_HEIGHT_M, heading: 0 } as const;
+export const MAP_ORIGIN = { lat: 60.1699, lng: 24.9469, alt: GROUND_ELLIPSOID_HEIGHT_M, yaw: 0 } as const;
 
 /** A building as the ray caster and the occupancy grid see it: a prism over its footprint. */
 export interface Solid {

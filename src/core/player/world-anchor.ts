@@ -38,12 +38,17 @@ export function parseMapOrigin(text: string | undefined | null): MapOrigin | und
   return { lat: v[0], lng: v[1], altitude: v[2] ?? 0, ...(v[3] !== undefined ? { headingDeg: v[3] } : {}) };
 }
 
-/** Metadata `{lat, lng, altitude|alt, heading}` as a recorder might write it. */
+/**
+ * Metadata `{lat|latitude, lng|lon|longitude, altitude|alt, heading | yaw}` as a recorder might
+ * write it: `heading` is the compass bearing of +x, `yaw` the ROS angle counter-clockwise from
+ * east (yaw 0 = heading 90 = an ENU map).
+ */
 export function mapOriginFromMetadata(m: ReadonlyMap<string, string> | undefined): MapOrigin | undefined {
   if (!m) return undefined;
   const n = (k: string) => (m.has(k) ? Number(m.get(k)) : undefined);
   const lat = n('lat') ?? n('latitude'), lng = n('lng') ?? n('lon') ?? n('longitude');
-  const altitude = n('altitude') ?? n('alt') ?? 0, heading = n('heading') ?? n('heading_deg');
+  const yaw = n('yaw') ?? n('yaw_deg');
+  const altitude = n('altitude') ?? n('alt') ?? 0, heading = n('heading') ?? n('heading_deg') ?? (yaw !== undefined ? 90 - yaw : undefined);
   if (lat === undefined || lng === undefined || !Number.isFinite(lat) || !Number.isFinite(lng) || !Number.isFinite(altitude)) return undefined;
   return { lat, lng, altitude, ...(heading !== undefined && Number.isFinite(heading) ? { headingDeg: heading } : {}) };
 }
