@@ -96,6 +96,8 @@ async function main(): Promise<void> {
   const robot = new RobotPanel(renderer, document.body, {
     userOrigin: parseMapOrigin(query.get('origin')),
     fixedFrame: query.get('fixed') ?? undefined,
+    // A camera given in the URL stays where it was put.
+    lookAtRobot: !['lat', 'lng', 'range', 'view'].some((k) => query.has(k)),
   });
   probe.robot = robot;
   if (query.has('ws')) robot.connect(query.get('ws')!);

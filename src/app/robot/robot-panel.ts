@@ -13,6 +13,8 @@ import { renderTopicList } from './topic-list-view';
 export interface RobotPanelOptions {
   userOrigin?: MapOrigin;
   fixedFrame?: string;
+  /** Point the camera at the robot when a recording opens (default true). */
+  lookAtRobot?: boolean;
   /** Extra UI (e.g. the live connection form) appended under the open controls. */
   onSession?: (session: RobotSession | undefined) => void;
 }
@@ -100,7 +102,7 @@ export class RobotPanel {
     const name = input instanceof File ? input.name : String(input);
     try {
       const session = await RobotSession.open(input, this.renderer, {
-        userOrigin: this.opts.userOrigin, fixedFrame: this.opts.fixedFrame,
+        userOrigin: this.opts.userOrigin, fixedFrame: this.opts.fixedFrame, lookAtRobot: this.opts.lookAtRobot,
         onStatus: (m) => this.problem(m),
         onProgress: (t) => { this.progress.textContent = t; },
       });

@@ -4,6 +4,7 @@
 
 import type { MapOrigin } from '../../core/tf/anchor';
 import { resolveWorldAnchor, mapOriginFromMetadata, type WorldAnchorResult } from '../../core/player/world-anchor';
+import { ecefToGeodetic } from '../../core/wgs84';
 import type { Renderer } from '../../engine/renderer';
 import { TfFramesView } from './tf-frames-view';
 import { openRecordingPlayer, type RecordingPlayer } from '../../sources/mcap/recording-player';
@@ -13,6 +14,8 @@ export interface RobotSessionOptions {
   userOrigin?: MapOrigin;
   fixedFrame?: string;
   autoplay?: boolean;
+  /** Point the camera at the robot once it is placed (default true). */
+  lookAtRobot?: boolean;
   loop?: boolean;
   /** Readable problems: a broken file, a topic that cannot be decoded, no anchor. */
   onStatus?: (message: string) => void;
@@ -63,6 +66,7 @@ export class RobotSession {
     const session = new RobotSession(renderer, data, 'reason' in world ? undefined : world);
     opts.onProgress?.('');
     session.#refresh();
+    if (opts.lookAtRobot ?? true) session.lookAtRobot();
     if (opts.autoplay ?? true) session.play();
     return session;
   }
@@ -78,6 +82,28 @@ export class RobotSession {
     this.#refresh();
     await this.player.settled();
     this.#refresh();
+  }
+
+  /** The robot's body frame: base_link (or base_footprint), else the first child of the fixed frame. */
+  get bodyFrame(): string | undefined {
+    const frames = this.player.tf.frames();
+    for (const name of ['base_link', 'base_footprint']) if (frames.some((f) => f.name === name)) return name;
+    return frames.find((f) => f.parent === this.fixedFrame)?.name;
+  }
+
+  /** Points the camera at the robot from `range` metres, from behind it and above. */
+  lookAtRobot(range = 40): boolean {
+    const body = this.bodyFrame;
+    const p = body ? this.frameEcef(body) : undefined;
+    if (!p || !body || !this.world) return false;
+    const g = ecefToGeodetic(p[0], p[1], p[2]);
+    const r = this.player.tf.lookup(this.world.fixedFrame, body, this.player.timeNs);
+    // The body's yaw in the fixed frame, turned into a compass bearing through the anchor.
+    const q = r.ok ? r.transform.rotation : new Float64Array([0, 0, 0, 1]);
+    const yawDeg = (Math.atan2(2 * (q[3] * q[2] + q[0] * q[1]), 1 - 2 * (q[1] * q[1] + q[2] * q[2])) * 180) / Math.PI;
+    const heading = this.world.anchor.origin.headingDeg - yawDeg;
+    this.renderer.setCamera({ globe: { lat: g.lat, lng: g.lon, altitude: g.height, range, heading, tilt: 58 } });
+    return true;
   }
 
   /** Called on any change of time or play state (the timeline redraws from it). */
