@@ -45,9 +45,12 @@ export class LiveSession {
 
   get timeNs(): bigint | undefined { return this.live.timeNs; }
 
+  /**
+   * Live TF is drawn at 'latest' (each edge at its newest sample): header stamps come from the
+   * robot's clock, which need not share an epoch with the server's log times.
+   */
   frameEcef(frame: string, tNs: bigint | 'latest' = 'latest'): [number, number, number] | undefined {
-    const t = tNs === 'latest' ? this.live.timeNs : tNs;
-    return t === undefined ? undefined : this.frames.frameEcef(this.live.tf, frame, t);
+    return this.frames.frameEcef(this.live.tf, frame, tNs);
   }
 
   close(): void {
@@ -72,7 +75,7 @@ export class LiveSession {
     const fp = `${this.live.fingerprint()}:${this.frames.world ? 1 : 0}`;
     if (t !== undefined && fp !== this.#drawn) {
       this.#drawn = fp;
-      this.frames.update(this.live.tf, t);
+      this.frames.update(this.live.tf, 'latest');
     }
     this.#info(false);
   }

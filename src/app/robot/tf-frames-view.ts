@@ -2,7 +2,7 @@
 // frame, placed by the world anchor, and the ECEF query the tests and labels use.
 
 import type { WorldAnchorResult } from '../../core/player/world-anchor';
-import type { TfBuffer } from '../../core/tf/buffer';
+import type { TfBuffer, TfLookupTime } from '../../core/tf/buffer';
 import { createTransform } from '../../core/tf/transform';
 import type { Renderer } from '../../engine/renderer';
 import { LineLayer } from '../../layers/grid/line-layer';
@@ -24,13 +24,13 @@ export class TfFramesView {
   }
 
   /** Redraws the frames as TF has them at t. */
-  update(tf: TfBuffer, t: bigint): void {
+  update(tf: TfBuffer, t: TfLookupTime): void {
     const w = this.#world;
     if (w) this.layer.setLines(tfFrameLines(tf, w.fixedFrame, t).lines, w.anchor.ecefFromMap);
   }
 
   /** ECEF position (f64, metres) of a frame's origin at t; undefined when it cannot be placed. */
-  frameEcef(tf: TfBuffer, frame: string, t: bigint): [number, number, number] | undefined {
+  frameEcef(tf: TfBuffer, frame: string, t: TfLookupTime): [number, number, number] | undefined {
     const w = this.#world;
     if (!w || tf.lookupInto(this.#tr, w.fixedFrame, frame, t) !== 'ok') return undefined;
     const m = w.anchor.ecefFromMap, p = this.#tr.translation;

@@ -3,7 +3,7 @@
 // line layer draws them in the fixed frame, which is anchored to ECEF as a whole, so the f32
 // vertices stay small numbers near the fixed frame's origin.
 
-import type { TfBuffer } from '../../core/tf/buffer.js';
+import type { TfBuffer, TfLookupTime } from '../../core/tf/buffer.js';
 import { createTransform, quatRotateVec3 } from '../../core/tf/transform.js';
 import type { LineSet } from '../grid/grid-geometry.js';
 
@@ -31,7 +31,7 @@ export interface TfFrameLinesResult {
   unplaced: { frame: string; reason: string }[];
 }
 
-export function tfFrameLines(tf: TfBuffer, fixedFrame: string, t: bigint, options: Partial<TfFrameLinesOptions> = {}): TfFrameLinesResult {
+export function tfFrameLines(tf: TfBuffer, fixedFrame: string, t: TfLookupTime, options: Partial<TfFrameLinesOptions> = {}): TfFrameLinesResult {
   const o = { ...DEFAULT_TF_FRAME_LINES, ...options };
   const frames = tf.frames();
   const tr = createTransform();
