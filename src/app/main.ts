@@ -100,6 +100,14 @@ async function main(): Promise<void> {
     lookAtRobot: !['lat', 'lng', 'range', 'view'].some((k) => query.has(k)),
   });
   probe.robot = robot;
+  const scene = pane.addFolder({ title: 'Robot scene', expanded: false });
+  const changed = () => robot.settingsChanged();
+  scene.addBinding(robot.settings.frames, 'visible', { label: 'frames' }).on('change', changed);
+  scene.addBinding(robot.settings.frames, 'axisLength', { label: 'axis size', min: 0.05, max: 5, step: 0.05 }).on('change', changed);
+  scene.addBinding(robot.settings.frames, 'links', { label: 'parent links' }).on('change', changed);
+  scene.addBinding(robot.settings.grid, 'visible', { label: 'grid' }).on('change', changed);
+  scene.addBinding(robot.settings.grid, 'halfSize', { label: 'grid half size', min: 5, max: 500, step: 5 }).on('change', changed);
+  scene.addBinding(robot.settings.grid, 'spacing', { label: 'grid spacing', min: 0.25, max: 20, step: 0.25 }).on('change', changed);
   if (query.has('ws')) robot.connect(query.get('ws')!);
   const recording = query.has('ws') ? null : query.get('recording') ?? (sceneName === DEFAULT_SCENE && !query.has('url') && !query.has('norecording') ? DEMO_RECORDING : null);
   if (recording) await robot.open(new URL(recording, location.href).href);

@@ -7,11 +7,13 @@ import { resolveWorldAnchor } from '../../core/player/world-anchor';
 import type { MapOrigin } from '../../core/tf/anchor';
 import type { Renderer } from '../../engine/renderer';
 import { LiveClient } from '../../sources/live/index';
-import { TfFramesView } from './tf-frames-view';
+import { RobotSceneView } from './robot-scene-view';
+import { defaultSceneSettings, type RobotSceneSettings } from './scene-settings';
 
 export interface LiveSessionOptions {
   userOrigin?: MapOrigin;
   fixedFrame?: string;
+  settings?: RobotSceneSettings;
   onStatus?: (message: string) => void;
   /** Connection state and counters, for the panel (called at most a few times a second). */
   onInfo?: (text: string) => void;
@@ -20,7 +22,7 @@ export interface LiveSessionOptions {
 export class LiveSession {
   readonly client: LiveClient;
   readonly live = new LiveState();
-  readonly frames: TfFramesView;
+  readonly view: RobotSceneView;
   #raf = 0;
   #drawn = '';
   #lastAnchorTry = 0;
@@ -28,13 +30,13 @@ export class LiveSession {
   #off: Array<() => void> = [];
 
   constructor(url: string, renderer: Renderer, private readonly opts: LiveSessionOptions = {}) {
-    this.frames = new TfFramesView(renderer);
+    this.view = new RobotSceneView(renderer, opts.settings ?? defaultSceneSettings());
     this.client = new LiveClient(url);
     this.#off.push(
       this.client.on('data', () => this.#schedule()),
       this.client.on('reset', (r) => {
         this.live.reset();
-        this.frames.world = undefined; // re-anchored from the new timeline's data
+        this.view.world = undefined; // re-anchored from the new timeline's data
         opts.onStatus?.(`${this.client.displayUrl}: time went back (${r.reason}); buffers reset`);
         this.#schedule();
       }),
@@ -50,14 +52,14 @@ export class LiveSession {
    * robot's clock, which need not share an epoch with the server's log times.
    */
   frameEcef(frame: string, tNs: bigint | 'latest' = 'latest'): [number, number, number] | undefined {
-    return this.frames.frameEcef(this.live.tf, frame, tNs);
+    return this.view.frameEcef(this.live.tf, frame, tNs);
   }
 
   close(): void {
     cancelAnimationFrame(this.#raf);
     for (const off of this.#off) off();
     this.client.close();
-    this.frames.dispose();
+    this.view.dispose();
   }
 
   #schedule(): void {
@@ -67,15 +69,15 @@ export class LiveSession {
   #step(): void {
     this.live.ingest(this.client.drain());
     const t = this.live.timeNs;
-    if (!this.frames.world && performance.now() - this.#lastAnchorTry > 1000) {
+    if (!this.view.world && performance.now() - this.#lastAnchorTry > 1000) {
       this.#lastAnchorTry = performance.now();
       const w = resolveWorldAnchor(this.live, { userOrigin: this.opts.userOrigin, fixedFrame: this.opts.fixedFrame });
-      if (!('reason' in w)) this.frames.world = w;
+      if (!('reason' in w)) this.view.world = w;
     }
-    const fp = `${this.live.fingerprint()}:${this.frames.world ? 1 : 0}`;
+    const fp = `${this.live.fingerprint()}:${this.view.world ? 1 : 0}`;
     if (t !== undefined && fp !== this.#drawn) {
       this.#drawn = fp;
-      this.frames.update(this.live.tf, 'latest');
+      this.view.updateFrames(this.live.tf, 'latest');
     }
     this.#info(false);
   }
@@ -85,6 +87,6 @@ export class LiveSession {
     if (!force && now - this.#lastInfo < 500) return;
     this.#lastInfo = now;
     const s = this.client.stats();
-    this.opts.onInfo?.(`${s.state} · ${s.received} received · ${s.dropped} dropped · ${s.resets} resets${this.frames.world ? '' : ' · not anchored yet'}`);
+    this.opts.onInfo?.(`${s.state} · ${s.received} received · ${s.dropped} dropped · ${s.resets} resets${this.view.world ? '' : ' · not anchored yet'}`);
   }
 }

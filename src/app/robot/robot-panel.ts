@@ -7,6 +7,7 @@ import type { MapOrigin } from '../../core/tf/anchor';
 import type { McapInput } from '../../sources/mcap/open';
 import { LiveSession } from './live-session';
 import { RobotSession } from './robot-session';
+import { defaultSceneSettings, type RobotSceneSettings } from './scene-settings';
 import { TimelineView } from './timeline-view';
 import { renderTopicList } from './topic-list-view';
 
@@ -26,6 +27,8 @@ export class RobotPanel {
   readonly controls = document.createElement('form');
   readonly liveForm = document.createElement('form');
   readonly liveInfo = document.createElement('div');
+  /** Shared by every session this panel opens, edited by the control panel. */
+  readonly settings: RobotSceneSettings = defaultSceneSettings();
   #session: RobotSession | undefined;
   #live: LiveSession | undefined;
   #views: HTMLElement[] = [];
@@ -78,7 +81,7 @@ export class RobotPanel {
     this.problems.replaceChildren();
     try {
       this.#live = new LiveSession(url, this.renderer, {
-        userOrigin: this.opts.userOrigin, fixedFrame: this.opts.fixedFrame,
+        userOrigin: this.opts.userOrigin, fixedFrame: this.opts.fixedFrame, settings: this.settings,
         onStatus: (m) => this.problem(m),
         onInfo: (t) => { this.liveInfo.textContent = t; },
       });
@@ -86,6 +89,12 @@ export class RobotPanel {
       this.problem(`${url.replace(/[?#].*$/, '')}: ${err instanceof Error ? err.message : String(err)}`);
     }
     return this.#live;
+  }
+
+  /** Applies changed settings to whatever is open. */
+  settingsChanged(): void {
+    this.#session?.view.redraw();
+    this.#live?.view.redraw();
   }
 
   problem(message: string): void {
@@ -102,7 +111,7 @@ export class RobotPanel {
     const name = input instanceof File ? input.name : String(input);
     try {
       const session = await RobotSession.open(input, this.renderer, {
-        userOrigin: this.opts.userOrigin, fixedFrame: this.opts.fixedFrame, lookAtRobot: this.opts.lookAtRobot,
+        userOrigin: this.opts.userOrigin, fixedFrame: this.opts.fixedFrame, lookAtRobot: this.opts.lookAtRobot, settings: this.settings,
         onStatus: (m) => this.problem(m),
         onProgress: (t) => { this.progress.textContent = t; },
       });

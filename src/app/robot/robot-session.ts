@@ -6,7 +6,8 @@ import type { MapOrigin } from '../../core/tf/anchor';
 import { resolveWorldAnchor, mapOriginFromMetadata, type WorldAnchorResult } from '../../core/player/world-anchor';
 import { ecefToGeodetic } from '../../core/wgs84';
 import type { Renderer } from '../../engine/renderer';
-import { TfFramesView } from './tf-frames-view';
+import { RobotSceneView } from './robot-scene-view';
+import { defaultSceneSettings, type RobotSceneSettings } from './scene-settings';
 import { openRecordingPlayer, type RecordingPlayer } from '../../sources/mcap/recording-player';
 import type { McapInput } from '../../sources/mcap/open';
 
@@ -14,6 +15,7 @@ export interface RobotSessionOptions {
   userOrigin?: MapOrigin;
   fixedFrame?: string;
   autoplay?: boolean;
+  settings?: RobotSceneSettings;
   /** Point the camera at the robot once it is placed (default true). */
   lookAtRobot?: boolean;
   loop?: boolean;
@@ -26,7 +28,7 @@ export interface RobotSessionOptions {
 export const MAP_ORIGIN_METADATA = 'worldframe.map_origin';
 
 export class RobotSession {
-  readonly frames: TfFramesView;
+  readonly view: RobotSceneView;
   #raf = 0;
   #last = 0;
   #disposed = false;
@@ -36,9 +38,10 @@ export class RobotSession {
     readonly renderer: Renderer,
     readonly data: RecordingPlayer,
     readonly world: WorldAnchorResult | undefined,
+    settings: RobotSceneSettings,
   ) {
-    this.frames = new TfFramesView(renderer);
-    this.frames.world = world;
+    this.view = new RobotSceneView(renderer, settings);
+    this.view.world = world;
     this.player.keys.register('tf', (t) => this.player.tfFingerprint(t));
   }
 
@@ -63,7 +66,7 @@ export class RobotSession {
       metadataOrigin: mapOriginFromMetadata(data.recording.metadata.get(MAP_ORIGIN_METADATA)),
     });
     if ('reason' in world) status(`${data.recording.description}: robot content cannot be placed: ${world.reason}`);
-    const session = new RobotSession(renderer, data, 'reason' in world ? undefined : world);
+    const session = new RobotSession(renderer, data, 'reason' in world ? undefined : world, opts.settings ?? defaultSceneSettings());
     opts.onProgress?.('');
     session.#refresh();
     if (opts.lookAtRobot ?? true) session.lookAtRobot();
@@ -114,13 +117,13 @@ export class RobotSession {
    * the world anchor; undefined when the frame cannot be placed.
    */
   frameEcef(frame: string, tNs: bigint = this.player.timeNs): [number, number, number] | undefined {
-    return this.frames.frameEcef(this.player.tf, frame, tNs);
+    return this.view.frameEcef(this.player.tf, frame, tNs);
   }
 
   dispose(): void {
     this.#disposed = true;
     cancelAnimationFrame(this.#raf);
-    this.frames.dispose();
+    this.view.dispose();
     this.#listeners.clear();
   }
 
@@ -143,7 +146,7 @@ export class RobotSession {
   #refresh(): void {
     const u = this.player.keys.update(this.player.timeNs);
     if (!u.changed || !this.world) return;
-    if (u.changedLayers.includes('tf')) this.frames.update(this.player.tf, this.player.timeNs);
+    if (u.changedLayers.includes('tf')) this.view.updateFrames(this.player.tf, this.player.timeNs);
   }
 
   #emit(): void { for (const fn of this.#listeners) fn(); }
