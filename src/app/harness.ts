@@ -1,6 +1,7 @@
 import { liveResourceCounts } from '../engine/gpu/resources';
 import { Renderer, type RendererOptions } from '../engine/renderer';
 import type { Tonemap } from '../engine/present/tonemap';
+import { ROBOT_LOOK, type LookPatch } from '../engine/look/look';
 import { runBenchmark, type BenchResult } from '../scenes/bench-runner';
 import { eyeAltitude, type GlobeView } from '../core/camera';
 import { globeViewFromOrbit } from '../core/globe-camera/index';
@@ -20,6 +21,8 @@ export interface HarnessRenderRequest {
   height: number;
   tonemap?: Tonemap;
   exposure?: number;
+  /** 'robot' (the robotics defaults: SSAO, EDL, saturation) or a partial look. */
+  look?: 'robot' | LookPatch;
   /** Longest wait for streamed data before the pixels are read (ms). */
   settleMs?: number;
 }
@@ -39,7 +42,10 @@ function toBase64(bytes: Uint8Array): string {
 }
 
 function overrides(req: HarnessRenderRequest): Partial<RendererOptions> {
-  return { ...(req.tonemap ? { tonemap: req.tonemap } : {}), ...(req.exposure !== undefined ? { exposure: req.exposure } : {}) };
+  return {
+    ...(req.tonemap ? { tonemap: req.tonemap } : {}), ...(req.exposure !== undefined ? { exposure: req.exposure } : {}),
+    ...(req.look ? { look: req.look === 'robot' ? ROBOT_LOOK : req.look } : {}),
+  };
 }
 
 /** Errors the renderer reported so far (also those raised while the scene was being built). */

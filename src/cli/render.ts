@@ -8,7 +8,7 @@ import { imageToPng, openHarness, writePng } from './harness-driver';
 // Renders a named scene in headless Chromium (WebGPU on SwiftShader) and writes a PNG.
 
 const USAGE = `usage: npm run render -- --scene <name> --out <file.png> [--size WxH]
-  [--tonemap ${TONEMAPS.join('|')}] [--exposure N]
+  [--tonemap ${TONEMAPS.join('|')}] [--exposure N] [--look robot | --look '{"edl":{"enabled":true}}']
   [--lat DEG --lng DEG --range M --heading DEG --tilt DEG] [--param key=value ...]
 scenes: ${Object.keys(SCENES).join(', ')}`;
 
@@ -20,6 +20,7 @@ async function main(): Promise<void> {
       size: { type: 'string', default: '1280x720' },
       tonemap: { type: 'string' },
       exposure: { type: 'string' },
+      look: { type: 'string' },
       lat: { type: 'string' }, lng: { type: 'string' }, range: { type: 'string' },
       heading: { type: 'string' }, tilt: { type: 'string' },
       param: { type: 'string', multiple: true },
@@ -49,6 +50,7 @@ async function main(): Promise<void> {
       scene: values.scene!, params, width: Number(size[1]), height: Number(size[2]),
       ...(values.tonemap ? { tonemap: values.tonemap as Tonemap } : {}),
       ...(values.exposure ? { exposure: Number(values.exposure) } : {}),
+      ...(values.look ? { look: values.look === 'robot' ? 'robot' as const : JSON.parse(values.look) } : {}),
     });
     writePng(values.out, imageToPng(img));
     for (const e of img.errors) console.error(`[worldframe] ${e}`);

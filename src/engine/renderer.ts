@@ -21,7 +21,9 @@ import { fitCanvas } from './canvas/fit-canvas';
 import { attachPointerControls } from './canvas/pointer-controls';
 import type { Layer, LayerContext } from './layer';
 import { PresentPass } from './present/present-pass';
-import { TONEMAPS, type Tonemap } from './present/tonemap';
+import type { Tonemap } from './present/tonemap';
+import { GLOBE_LOOK, mergeLook, type Look, type LookPatch } from './look/look';
+import { SsaoPass } from './look/ssao-pass';
 import { FrameStatsTracker, type FrameStats } from './frame/frame-stats';
 
 export type RenderTarget = HTMLCanvasElement | OffscreenCanvas | { width: number; height: number };
@@ -33,6 +35,8 @@ export interface RendererOptions {
   device?: GPUDevice;
   tonemap?: Tonemap;
   exposure?: number;
+  /** AO, eye-dome lighting, saturation (and tonemap/exposure, which the two above override). */
+  look?: LookPatch;
   /** Background colour in display sRGB (0..1); presented exactly, never tonemapped. */
   background?: readonly [number, number, number];
   /** Canvas pixels per CSS pixel (default: devicePixelRatio for a canvas, 1 headless). */
@@ -79,6 +83,7 @@ interface Gpu {
   /** Engine-owned objects of this device generation. */
   resources: ResourceRegistry;
   present: PresentPass;
+  ssao: SsaoPass;
   timer: GpuTimer | undefined;
   readback: ReadbackBelt;
   mipmaps: MipmapGenerator;
@@ -100,10 +105,8 @@ export class Renderer {
   readonly #matrixHelpers = frameMatrixHelpers(this.#camera);
   #gpu: Gpu | undefined;
   #cameraSpec: CameraSpec;
-  #tonemap: Tonemap;
-  #exposure: number;
+  #look: Look;
   #background: [number, number, number];
-  #presentDirty = true;
   #scheduled = false;
   #disposed = false;
   #generation = 0;
@@ -115,8 +118,7 @@ export class Renderer {
   private constructor(target: RenderTarget, readonly options: RendererOptions) {
     this.#output = isCanvas(target) ? new CanvasOutput(target) : new TextureOutput(target.width, target.height);
     this.#cameraSpec = options.camera ?? { globe: { lat: 20, lng: 0, altitude: 0, range: 2.2e7, heading: 0, tilt: 0 } };
-    this.#tonemap = options.tonemap ?? 'aces';
-    this.#exposure = options.exposure ?? 1;
+    this.#look = mergeLook(mergeLook(GLOBE_LOOK, options.look ?? {}), { tonemap: options.tonemap, exposure: options.exposure });
     const bg = options.background ?? [0.02, 0.02, 0.03];
     this.#background = [srgbToLinear(bg[0]), srgbToLinear(bg[1]), srgbToLinear(bg[2])];
     this.#fovY = options.fovY ?? 45;
@@ -168,10 +170,13 @@ export class Renderer {
     return { width: this.#output.width, height: this.#output.height };
   }
   get tonemap(): Tonemap {
-    return this.#tonemap;
+    return this.#look.tonemap;
   }
   get exposure(): number {
-    return this.#exposure;
+    return this.#look.exposure;
+  }
+  get look(): Readonly<Look> {
+    return this.#look;
   }
   get disposed(): boolean {
     return this.#disposed;
@@ -212,15 +217,16 @@ export class Renderer {
   }
 
   setTonemap(t: Tonemap): void {
-    if (!TONEMAPS.includes(t)) throw new Error(`unknown tonemap '${t}' (one of ${TONEMAPS.join(', ')})`);
-    this.#tonemap = t;
-    this.#presentDirty = true;
-    this.requestRender();
+    this.setLook({ tonemap: t });
   }
 
   setExposure(e: number): void {
-    this.#exposure = e;
-    this.#presentDirty = true;
+    this.setLook({ exposure: e });
+  }
+
+  /** Changes part of the look (AO, EDL, saturation, tonemap, exposure); numbers are clamped. */
+  setLook(patch: LookPatch): void {
+    this.#look = mergeLook(this.#look, patch);
     this.requestRender();
   }
 
@@ -355,11 +361,8 @@ export class Renderer {
       releaseSceneTarget(gpu.resources, gpu.target);
       gpu.target = createSceneTarget(device, gpu.resources, width, height);
     }
-    if (this.#presentDirty) {
-      gpu.present.setSettings({ exposure: this.#exposure, tonemap: this.#tonemap });
-      this.#presentDirty = false;
-    }
     this.#updateCamera();
+    gpu.present.setSettings(this.#look, this.#camera.proj);
     const frame: FrameInfo = {
       index: this.#frameIndex++,
       timeMs: t0 - this.#startMs,
@@ -379,12 +382,13 @@ export class Renderer {
     scene.end();
     this.#graph.run('screen', onError, encoder, frame);
     this.#graph.run('composite', onError, encoder, frame);
+    const ao = this.#look.ssao.enabled ? gpu.ssao.record(encoder, gpu.target, this.#camera, this.#look.ssao.radius) : gpu.target.resolvedMask;
     const present = encoder.beginRenderPass({
       label: 'present',
       colorAttachments: [{ view: this.#output.current().createView(), loadOp: 'clear', storeOp: 'store', clearValue: { r: 0, g: 0, b: 0, a: 1 } }],
       ...(gpu.timer ? { timestampWrites: gpu.timer.endWrites() } : {}),
     });
-    gpu.present.record(present, gpu.target.resolvedColor);
+    gpu.present.record(present, { hdr: gpu.target.resolvedColor, mask: gpu.target.resolvedMask, depth: gpu.target.depth, ao });
     this.#graph.run('overlay', onError, present, frame);
     present.end();
     const readProbe = this.#recordProbe(gpu, encoder, frame, onError);
@@ -429,14 +433,14 @@ export class Renderer {
       acquired,
       root,
       resources,
-      present: new PresentPass(root, resources, this.#output.format),
+      present: new PresentPass(device, resources, this.#output.format),
+      ssao: new SsaoPass(device, resources),
       timer: acquired.timestamps ? new GpuTimer(device, resources) : undefined,
       readback: new ReadbackBelt(device, resources),
       mipmaps: new MipmapGenerator(root),
       probe: undefined,
       target: undefined,
     };
-    this.#presentDirty = true;
     // A listener, not onuncapturederror: renderers sharing a device must not replace each other's.
     resources.listen<GPUUncapturedErrorEvent>(device, 'uncapturederror', (e) => this.#reportError('webgpu', e.error.message));
     const generation = this.#generation;

@@ -29,11 +29,11 @@ export function createSceneTarget(device: GPUDevice, reg: ResourceRegistry, widt
   const size = { width, height };
   const attach = GPUTextureUsage.RENDER_ATTACHMENT;
   const sampled = GPUTextureUsage.TEXTURE_BINDING;
-  // MSAA attachments are render-only: wgpu on lavapipe silently skipped the resolve of a
-  // multisampled texture that also had TEXTURE_BINDING. Passes that need depth later read a
-  // resolved copy instead.
-  const msaa = (label: string, format: GPUTextureFormat) =>
-    reg.texture(device, { label, size, format, sampleCount: SCENE_SAMPLES, usage: attach });
+  // MSAA colour attachments are render-only: wgpu on lavapipe silently skipped the resolve of
+  // a multisampled colour texture that also had TEXTURE_BINDING. Depth is never resolved, so
+  // it may be bound: the look passes (EDL, SSAO) read sample 0 of it.
+  const msaa = (label: string, format: GPUTextureFormat, extra = 0) =>
+    reg.texture(device, { label, size, format, sampleCount: SCENE_SAMPLES, usage: attach | extra });
   const single = (label: string, format: GPUTextureFormat) =>
     reg.texture(device, { label, size, format, usage: attach | sampled | GPUTextureUsage.COPY_SRC });
   return {
@@ -41,7 +41,7 @@ export function createSceneTarget(device: GPUDevice, reg: ResourceRegistry, widt
     height,
     color: msaa('scene-hdr-msaa', HDR_FORMAT),
     mask: msaa('scene-mask-msaa', MASK_FORMAT),
-    depth: msaa('scene-depth-msaa', DEPTH_FORMAT),
+    depth: msaa('scene-depth-msaa', DEPTH_FORMAT, sampled),
     resolvedColor: single('scene-hdr', HDR_FORMAT),
     resolvedMask: single('scene-mask', MASK_FORMAT),
   };

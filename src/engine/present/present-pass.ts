@@ -1,77 +1,168 @@
-import tgpu, { type TgpuRoot } from 'typegpu';
+import tgpu from 'typegpu';
 import * as d from 'typegpu/data';
-import * as std from 'typegpu/std';
+import type { Look } from '../look/look';
 import type { ResourceRegistry } from '../gpu/resources';
-import { applyTonemap, srgbEncode, tonemapIndex, type Tonemap } from './tonemap';
+import { applyTonemap, srgbEncode, tonemapIndex } from './tonemap';
 
-// The last pass: exposure → tonemap → sRGB encode, from the resolved HDR scene into the
-// output. Alpha in the scene is the tonemap marker: data draws write 1 and are graded;
-// background (cleared with alpha 0) and annotations (alpha 0) are shown exactly as given.
+// The last pass: AO and eye-dome lighting multiply the HDR colour, then exposure → tonemap →
+// saturation → sRGB encode into the output. Alpha in the scene is the tonemap marker: data
+// draws write 1 and are graded and shaded; background (cleared with alpha 0) and annotations
+// (alpha 0) are shown exactly as given. The WGSL body calls the TGSL tonemap functions that
+// the unit tests check against published values.
 
 export const PresentParams = d.struct({
+  /** P[10], P[11], P[14], P[15]: view depth from NDC depth, for any projection. */
+  depthFromNdc: d.vec4f,
   exposure: d.f32,
   tonemap: d.u32,
+  saturation: d.f32,
+  /** bit 0: EDL, bit 1: EDL on points, bit 2: SSAO. */
+  flags: d.u32,
+  edlStrength: d.f32,
+  edlRadius: d.f32,
+  aoIntensity: d.f32,
+  pad: d.f32,
 });
 
-export const presentLayout = tgpu.bindGroupLayout({
-  hdr: { texture: d.texture2d(d.f32) },
-  params: { uniform: PresentParams },
-});
+const template = /* wgsl */ `
+@group(0) @binding(0) var hdr: texture_2d<f32>;
+@group(0) @binding(1) var mask: texture_2d<f32>;
+@group(0) @binding(2) var depth: texture_depth_multisampled_2d;
+@group(0) @binding(3) var ao: texture_2d<f32>;
+@group(0) @binding(4) var<uniform> params: PresentParams;
 
-export const presentFragment = tgpu.fragmentFn({
-  in: { pos: d.builtin.position },
-  out: d.vec4f,
-})((input) => {
-  'use gpu';
-  const c = std.textureLoad(presentLayout.$.hdr, d.vec2i(input.pos.xy), 0);
-  const p = presentLayout.$.params;
-  const graded = applyTonemap(std.mul(c.xyz, p.exposure), p.tonemap);
-  const flat = std.clamp(c.xyz, d.vec3f(0), d.vec3f(1));
-  return d.vec4f(srgbEncode(std.mix(flat, graded, std.clamp(c.w, 0, 1))), 1);
-});
-
-const fullScreenVertex = tgpu.vertexFn({
-  in: { vid: d.builtin.vertexIndex },
-  out: { pos: d.builtin.position },
-})((input) => {
-  'use gpu';
-  const x = d.f32(d.i32(input.vid & 1) * 4 - 1);
-  const y = d.f32(d.i32(input.vid >>> 1) * 4 - 1);
-  return { pos: d.vec4f(x, y, 0, 1) };
-});
-
-export interface PresentSettings {
-  exposure: number;
-  tonemap: Tonemap;
+@vertex fn presentVertex(@builtin(vertex_index) vid: u32) -> @builtin(position) vec4f {
+  let x = f32(i32(vid & 1u) * 4 - 1);
+  let y = f32(i32(vid >> 1u) * 4 - 1);
+  return vec4f(x, y, 0.0, 1.0);
 }
 
-export class PresentPass {
-  readonly #root: TgpuRoot;
-  readonly #pipeline;
-  readonly #params;
-  #bindGroup: ReturnType<TgpuRoot['createBindGroup']> | undefined;
-  #boundTexture: GPUTexture | undefined;
+/** Distance along the view axis, or 0 where nothing was drawn (reversed-Z clears to 0). */
+fn viewDepth(p: vec2i) -> f32 {
+  let size = vec2i(textureDimensions(depth));
+  let q = clamp(p, vec2i(0), size - 1);
+  let ndc = textureLoad(depth, q, 0);
+  if (ndc <= 0.0) { return 0.0; }
+  let k = params.depthFromNdc;
+  return max(-(k.z - ndc * k.w) / (ndc * k.y - k.x), 0.0);
+}
 
-  constructor(root: TgpuRoot, reg: ResourceRegistry, outputFormat: GPUTextureFormat) {
-    this.#root = root;
-    this.#params = reg.track(root.createBuffer(PresentParams).$usage('uniform'), 'buffer');
-    this.#pipeline = root.createRenderPipeline({
-      vertex: fullScreenVertex,
-      fragment: presentFragment,
-      targets: { format: outputFormat },
+const EDL_GAP = 2.0;   // a neighbour over the edge of the geometry counts as this log2 step
+const EDL_FLOOR = 0.2; // never fully black
+
+// Potree's response compares the centre with each neighbour, which also darkens a plane seen
+// at a grazing angle (half its neighbours are nearer). Comparing with the mean of two
+// opposite neighbours measures the bend of log depth instead: zero on any plane, positive
+// on the far side of a silhouette and in creases, as the outline should be.
+fn edl(p: vec2i, centre: f32) -> f32 {
+  let lc = log2(centre);
+  var sum = 0.0;
+  for (var i = 0; i < 4; i++) {
+    let a = f32(i) * 0.7853982;
+    let o = vec2i(round(vec2f(cos(a), sin(a)) * params.edlRadius));
+    let n1 = viewDepth(p + o);
+    let n2 = viewDepth(p - o);
+    if (n1 <= 0.0 || n2 <= 0.0) { sum += EDL_GAP; continue; }
+    sum += clamp(lc - 0.5 * (log2(n1) + log2(n2)), 0.0, EDL_GAP);
+  }
+  return max(EDL_FLOOR, exp(-sum / 4.0 * 300.0 * params.edlStrength));
+}
+
+/** A 4x4 box over the raw AO, which was computed with a 4x4 rotating kernel. */
+fn blurredAo(p: vec2i) -> f32 {
+  let size = vec2i(textureDimensions(ao));
+  var s = 0.0;
+  for (var y = -2; y < 2; y++) {
+    for (var x = -2; x < 2; x++) { s += textureLoad(ao, clamp(p + vec2i(x, y), vec2i(0), size - 1), 0).r; }
+  }
+  return s / 16.0;
+}
+
+@fragment fn presentFragment(@builtin(position) pos: vec4f) -> @location(0) vec4f {
+  let p = vec2i(pos.xy);
+  let c = textureLoad(hdr, p, 0);
+  var rgb = c.rgb;
+  let isData = c.a > 0.5;
+  if (isData) {
+    let isMesh = textureLoad(mask, p, 0).r > 0.5;
+    let centre = viewDepth(p);
+    if ((params.flags & 1u) != 0u && centre > 0.0 && (isMesh || (params.flags & 2u) != 0u)) { rgb *= edl(p, centre); }
+    if ((params.flags & 4u) != 0u) { rgb *= mix(1.0, blurredAo(p), params.aoIntensity); }
+  }
+  var graded = applyTonemap(rgb * params.exposure, params.tonemap);
+  let luma = dot(graded, vec3f(0.2126, 0.7152, 0.0722));
+  graded = max(mix(vec3f(luma), graded, params.saturation), vec3f(0.0));
+  let flat = clamp(c.rgb, vec3f(0.0), vec3f(1.0));
+  return vec4f(srgbEncode(mix(flat, graded, clamp(c.a, 0.0, 1.0))), 1.0);
+}
+`;
+
+export const presentShaderCode = (): string => tgpu.resolve({ template, externals: { PresentParams, applyTonemap, srgbEncode } });
+
+export interface PresentInputs { hdr: GPUTexture; mask: GPUTexture; depth: GPUTexture; ao: GPUTexture }
+
+export class PresentPass {
+  readonly #device: GPUDevice;
+  readonly #pipeline: GPURenderPipeline;
+  readonly #layout: GPUBindGroupLayout;
+  readonly #params: GPUBuffer;
+  readonly #data = new ArrayBuffer(d.sizeOf(PresentParams));
+  #group: GPUBindGroup | undefined;
+  #bound: PresentInputs | undefined;
+
+  constructor(device: GPUDevice, reg: ResourceRegistry, outputFormat: GPUTextureFormat) {
+    this.#device = device;
+    const module = device.createShaderModule({ label: 'present', code: presentShaderCode() });
+    this.#layout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'unfilterable-float' } },
+        { binding: 1, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'unfilterable-float' } },
+        { binding: 2, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'depth', multisampled: true } },
+        { binding: 3, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'unfilterable-float' } },
+        { binding: 4, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+      ],
+    });
+    this.#params = reg.buffer(device, { label: 'present-params', size: this.#data.byteLength, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.#pipeline = device.createRenderPipeline({
+      label: 'present',
+      layout: device.createPipelineLayout({ bindGroupLayouts: [this.#layout] }),
+      vertex: { module, entryPoint: 'presentVertex' },
+      fragment: { module, entryPoint: 'presentFragment', targets: [{ format: outputFormat }] },
     });
   }
 
-  setSettings(s: PresentSettings): void {
-    this.#params.write({ exposure: s.exposure, tonemap: tonemapIndex(s.tonemap) });
+  /** Writes the look and the projection's depth terms (call when either changed). */
+  setSettings(look: Look, proj: ArrayLike<number>): void {
+    const f = new Float32Array(this.#data), u = new Uint32Array(this.#data);
+    f.set([proj[10], proj[11], proj[14], proj[15]], 0);
+    f[4] = look.exposure;
+    u[5] = tonemapIndex(look.tonemap);
+    f[6] = look.saturation;
+    u[7] = (look.edl.enabled ? 1 : 0) | (look.edl.onPoints ? 2 : 0) | (look.ssao.enabled ? 4 : 0);
+    f[8] = look.edl.strength;
+    f[9] = look.edl.radius;
+    f[10] = look.ssao.intensity;
+    this.#device.queue.writeBuffer(this.#params, 0, this.#data);
   }
 
-  /** Draws the tonemapped scene into an already-begun pass over the output. */
-  record(pass: GPURenderPassEncoder, hdr: GPUTexture): void {
-    if (this.#boundTexture !== hdr || !this.#bindGroup) {
-      this.#bindGroup = this.#root.createBindGroup(presentLayout, { hdr: hdr.createView(), params: this.#params });
-      this.#boundTexture = hdr;
+  /** Draws the graded scene into an already-begun pass over the output. */
+  record(pass: GPURenderPassEncoder, inputs: PresentInputs): void {
+    const b = this.#bound;
+    if (!this.#group || !b || b.hdr !== inputs.hdr || b.mask !== inputs.mask || b.depth !== inputs.depth || b.ao !== inputs.ao) {
+      this.#group = this.#device.createBindGroup({
+        layout: this.#layout,
+        entries: [
+          { binding: 0, resource: inputs.hdr.createView() },
+          { binding: 1, resource: inputs.mask.createView() },
+          { binding: 2, resource: inputs.depth.createView() },
+          { binding: 3, resource: inputs.ao.createView() },
+          { binding: 4, resource: { buffer: this.#params } },
+        ],
+      });
+      this.#bound = { ...inputs };
     }
-    this.#pipeline.with(pass).with(this.#bindGroup).draw(3);
+    pass.setPipeline(this.#pipeline);
+    pass.setBindGroup(0, this.#group);
+    pass.draw(3);
   }
 }
