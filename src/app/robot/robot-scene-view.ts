@@ -10,6 +10,12 @@ import { gridLines, type LineSet } from '../../layers/grid/grid-geometry';
 import { LineLayer } from '../../layers/grid/line-layer';
 import { tfFrameLines } from '../../layers/tf/tf-frame-lines';
 import type { RobotSceneSettings } from './scene-settings';
+import type { LaserScan, PointCloud } from '../../core/messages/index';
+import { multiply } from '../../core/mat4';
+import { transformToMat4 } from '../../core/tf/transform';
+import { cloudWords, type CloudWords } from '../../layers/points/cloud-words';
+import { chooseDefaultColor, type PointColorSettings } from '../../layers/points/color-modes';
+import { PointCloudLayer, type PlacedCloud } from '../../layers/points/point-cloud-layer';
 
 const IDENTITY = new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 const EMPTY: LineSet = { positions: new Float32Array(0), colors: new Float32Array(0) };
@@ -21,8 +27,12 @@ export class RobotSceneView {
   #gridKey = '';
   #last: { tf: TfBuffer; t: TfLookupTime } | undefined;
   readonly #tr = createTransform();
+  readonly #clouds = new Map<string, { layer: PointCloudLayer; last?: { tf: TfBuffer; msgs: readonly (PointCloud | LaserScan)[] } }>();
+  /** Decoded words per message and colour field: re-visited messages reuse their GPU buffer. */
+  readonly #words = new WeakMap<object, { field: string | undefined; words: CloudWords }>();
+  readonly #m = [new Float64Array(16), new Float64Array(16), new Float64Array(16)];
 
-  constructor(readonly renderer: Renderer, readonly settings: RobotSceneSettings) {
+  constructor(readonly renderer: Renderer, readonly settings: RobotSceneSettings, private readonly onStatus: (m: string) => void = () => undefined) {
     renderer.addLayer(this.grid);
     renderer.addLayer(this.frames);
   }
@@ -57,6 +67,57 @@ export class RobotSceneView {
   redraw(): void {
     if (this.#last) this.updateFrames(this.#last.tf, this.#last.t);
     else this.#updateGrid();
+    for (const [topic, e] of this.#clouds) if (e.last) this.updateClouds(topic, e.last.msgs, e.last.tf);
+  }
+
+  /** The point layer of a topic (created on first use with defaults from its first message). */
+  cloudLayer(topic: string, first?: PointCloud | LaserScan): PointCloudLayer {
+    let e = this.#clouds.get(topic);
+    if (!e) {
+      const defaults: Partial<PointColorSettings> = first ? chooseDefaultColor(first) : {};
+      e = { layer: new PointCloudLayer(`points:${topic}`, defaults) };
+      this.#clouds.set(topic, e);
+      this.renderer.addLayer(e.layer);
+    }
+    return e.layer;
+  }
+
+  get cloudTopics(): string[] { return [...this.#clouds.keys()]; }
+
+  /**
+   * Shows these messages of a cloud topic (the latest, or the last N seconds with decay), each
+   * placed by TF at its own header stamp, so a decayed sweep stays where it was measured.
+   */
+  updateClouds(topic: string, msgs: readonly (PointCloud | LaserScan)[], tf: TfBuffer): void {
+    const w = this.#world;
+    const layer = this.cloudLayer(topic, msgs[0]);
+    const entry = this.#clouds.get(topic)!;
+    entry.last = { tf, msgs };
+    if (!w) return;
+    const placed: PlacedCloud[] = [];
+    const field = layer.style.mode === 'field' ? layer.style.field : layer.style.mode;
+    for (const m of msgs) {
+      if (tf.lookupInto(this.#tr, w.fixedFrame, m.frameId, m.stamp) !== 'ok') {
+        this.onStatus(`${topic}: ${tf.lastFailure().message}`);
+        continue;
+      }
+      let cw = this.#words.get(m);
+      if (!cw || cw.field !== field) {
+        try {
+          cw = { field, words: cloudWords(m, layer.style) };
+        } catch (err) {
+          this.onStatus(`${topic}: ${err instanceof Error ? err.message : String(err)}`);
+          continue;
+        }
+        this.#words.set(m, cw);
+      }
+      const [fixedFromFrame, fixedFromCloud, ecefFromCloud] = [this.#m[0], new Float64Array(16), new Float64Array(16)];
+      transformToMat4(fixedFromFrame, this.#tr);
+      multiply(fixedFromCloud, fixedFromFrame, cw.words.frameFromPoints);
+      multiply(ecefFromCloud, w.anchor.ecefFromMap, fixedFromCloud);
+      placed.push({ words: cw.words, ecefFromCloud, fixedFromCloud });
+    }
+    layer.setClouds(placed);
   }
 
   /** ECEF position (f64, metres) of a frame's origin at t; undefined when it cannot be placed. */
@@ -70,5 +131,7 @@ export class RobotSceneView {
   dispose(): void {
     this.renderer.removeLayer(this.frames);
     this.renderer.removeLayer(this.grid);
+    for (const e of this.#clouds.values()) this.renderer.removeLayer(e.layer);
+    this.#clouds.clear();
   }
 }

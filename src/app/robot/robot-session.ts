@@ -7,6 +7,7 @@ import { resolveWorldAnchor, mapOriginFromMetadata, type WorldAnchorResult } fro
 import { ecefToGeodetic } from '../../core/wgs84';
 import type { Renderer } from '../../engine/renderer';
 import { RobotSceneView } from './robot-scene-view';
+import { normalizeSchemaName } from '../../sources/decode/schema-name';
 import { defaultSceneSettings, type RobotSceneSettings } from './scene-settings';
 import { openRecordingPlayer, type RecordingPlayer } from '../../sources/mcap/recording-player';
 import type { McapInput } from '../../sources/mcap/open';
@@ -24,6 +25,8 @@ export interface RobotSessionOptions {
   onProgress?: (text: string) => void;
 }
 
+const CLOUD_SCHEMAS = new Set(['sensor_msgs/PointCloud2', 'foxglove.PointCloud', 'sensor_msgs/LaserScan', 'foxglove.LaserScan']);
+
 /** Metadata record a recorder may write to say where its map frame is. */
 export const MAP_ORIGIN_METADATA = 'worldframe.map_origin';
 
@@ -40,9 +43,22 @@ export class RobotSession {
     readonly world: WorldAnchorResult | undefined,
     settings: RobotSceneSettings,
   ) {
-    this.view = new RobotSceneView(renderer, settings);
+    this.view = new RobotSceneView(renderer, settings, (m) => this.#status(m));
     this.view.world = world;
     this.player.keys.register('tf', (t) => this.player.tfFingerprint(t));
+    for (const t of data.topics) {
+      if (t.mode === 'stream' && CLOUD_SCHEMAS.has(normalizeSchemaName(t.schemaName))) {
+        this.#cloudTopics.push(t.topic);
+        this.player.keys.register(`cloud:${t.topic}`, this.player.fingerprint(t.topic));
+      }
+    }
+    this.#applyDecay(settings);
+  }
+
+  readonly #cloudTopics: string[] = [];
+
+  #applyDecay(settings: RobotSceneSettings): void {
+    this.player.setDecay(BigInt(Math.round(Math.max(0, settings.decaySeconds) * 1e9)));
   }
 
   static async open(input: McapInput, renderer: Renderer, opts: RobotSessionOptions = {}): Promise<RobotSession> {
@@ -67,6 +83,7 @@ export class RobotSession {
     });
     if ('reason' in world) status(`${data.recording.description}: robot content cannot be placed: ${world.reason}`);
     const session = new RobotSession(renderer, data, 'reason' in world ? undefined : world, opts.settings ?? defaultSceneSettings());
+    session.onStatus = status;
     opts.onProgress?.('');
     session.#refresh();
     if (opts.lookAtRobot ?? true) session.lookAtRobot();
@@ -83,6 +100,7 @@ export class RobotSession {
   async seek(tNs: bigint): Promise<void> {
     this.player.seek(tNs);
     this.#refresh();
+    this.#emit();
     await this.player.settled();
     this.#refresh();
   }
@@ -105,7 +123,7 @@ export class RobotSession {
     const q = r.ok ? r.transform.rotation : new Float64Array([0, 0, 0, 1]);
     const yawDeg = (Math.atan2(2 * (q[3] * q[2] + q[0] * q[1]), 1 - 2 * (q[1] * q[1] + q[2] * q[2])) * 180) / Math.PI;
     const heading = this.world.anchor.origin.headingDeg - yawDeg;
-    this.renderer.setCamera({ globe: { lat: g.lat, lng: g.lon, altitude: g.height, range, heading, tilt: 58 } });
+    this.renderer.setCamera({ globe: { lat: g.lat, lng: g.lon, altitude: g.height, range, heading, tilt: 42 } });
     return true;
   }
 
@@ -147,7 +165,21 @@ export class RobotSession {
     const u = this.player.keys.update(this.player.timeNs);
     if (!u.changed || !this.world) return;
     if (u.changedLayers.includes('tf')) this.view.updateFrames(this.player.tf, this.player.timeNs);
+    for (const topic of this.#cloudTopics) {
+      if (!u.changedLayers.includes(`cloud:${topic}`)) continue;
+      const msgs = this.player.decay > 0n ? this.player.window(topic).map((m) => m.message) : [this.player.latest(topic)?.message];
+      this.view.updateClouds(topic, msgs.filter((m) => m?.kind === 'point-cloud' || m?.kind === 'laser-scan'), this.player.tf);
+    }
   }
+
+  readonly #reported = new Set<string>();
+  /** Per-message problems (a cloud TF cannot place) are reported once per text. */
+  #status(m: string): void {
+    if (this.#reported.has(m) || this.#reported.size > 50) return;
+    this.#reported.add(m);
+    this.onStatus?.(m);
+  }
+  onStatus: ((m: string) => void) | undefined;
 
   #emit(): void { for (const fn of this.#listeners) fn(); }
 }

@@ -60,7 +60,7 @@ export class Player {
   readonly preloadTopics: readonly string[];
   private readonly loader: StreamLoader;
   private readonly lookbackNs: Time;
-  private readonly decayNs: Time;
+  private decayNs: Time;
   private readonly prefetchNs: Time;
   /** Log times per preloaded topic, in order: render keys and the density strip. */
   private readonly times = new Map<string, Time[]>();
@@ -85,6 +85,13 @@ export class Player {
   }
 
   get timeNs(): Time { return this.clock.timeNs; }
+
+  /** How much streamed history `window()` and the loader keep around the playhead. */
+  get decay(): Time { return this.decayNs; }
+  setDecay(ns: Time): void {
+    this.decayNs = ns > 0n ? ns : 0n;
+    this.request(this.timeNs);
+  }
 
   get stats(): PlayerStats {
     return {
