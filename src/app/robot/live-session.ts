@@ -7,8 +7,8 @@ import { resolveWorldAnchor } from '../../core/player/world-anchor';
 import type { MapOrigin } from '../../core/tf/anchor';
 import type { Renderer } from '../../engine/renderer';
 import { LiveClient } from '../../sources/live/index';
-import { RobotSceneView } from './robot-scene-view';
-import { defaultSceneSettings, type RobotSceneSettings } from './scene-settings';
+import { RobotSceneView } from '../../scenes/robot/robot-scene-view';
+import { defaultSceneSettings, type RobotSceneSettings } from '../../scenes/robot/scene-settings';
 
 export interface LiveSessionOptions {
   userOrigin?: MapOrigin;

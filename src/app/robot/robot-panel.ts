@@ -7,7 +7,7 @@ import type { MapOrigin } from '../../core/tf/anchor';
 import type { McapInput } from '../../sources/mcap/open';
 import { LiveSession } from './live-session';
 import { RobotSession } from './robot-session';
-import { defaultSceneSettings, type RobotSceneSettings } from './scene-settings';
+import { defaultSceneSettings, type RobotSceneSettings } from '../../scenes/robot/scene-settings';
 import { TimelineView } from './timeline-view';
 import { renderTopicList } from './topic-list-view';
 

@@ -4,11 +4,11 @@
 
 import type { MapOrigin } from '../../core/tf/anchor';
 import { resolveWorldAnchor, mapOriginFromMetadata, type WorldAnchorResult } from '../../core/player/world-anchor';
-import { ecefToGeodetic } from '../../core/wgs84';
+import { bodyFrameOf, viewBehindFrame } from '../../scenes/robot/robot-view-camera';
 import type { Renderer } from '../../engine/renderer';
-import { RobotSceneView } from './robot-scene-view';
-import { normalizeSchemaName } from '../../sources/decode/schema-name';
-import { defaultSceneSettings, type RobotSceneSettings } from './scene-settings';
+import { RobotSceneView } from '../../scenes/robot/robot-scene-view';
+import { cloudsAtPlayhead, cloudTopicsOf } from '../../scenes/robot/cloud-topics';
+import { defaultSceneSettings, type RobotSceneSettings } from '../../scenes/robot/scene-settings';
 import { openRecordingPlayer, type RecordingPlayer } from '../../sources/mcap/recording-player';
 import type { McapInput } from '../../sources/mcap/open';
 
@@ -24,8 +24,6 @@ export interface RobotSessionOptions {
   onStatus?: (message: string) => void;
   onProgress?: (text: string) => void;
 }
-
-const CLOUD_SCHEMAS = new Set(['sensor_msgs/PointCloud2', 'foxglove.PointCloud', 'sensor_msgs/LaserScan', 'foxglove.LaserScan']);
 
 /** Metadata record a recorder may write to say where its map frame is. */
 export const MAP_ORIGIN_METADATA = 'worldframe.map_origin';
@@ -46,11 +44,9 @@ export class RobotSession {
     this.view = new RobotSceneView(renderer, settings, (m) => this.#status(m));
     this.view.world = world;
     this.player.keys.register('tf', (t) => this.player.tfFingerprint(t));
-    for (const t of data.topics) {
-      if (t.mode === 'stream' && CLOUD_SCHEMAS.has(normalizeSchemaName(t.schemaName))) {
-        this.#cloudTopics.push(t.topic);
-        this.player.keys.register(`cloud:${t.topic}`, this.player.fingerprint(t.topic));
-      }
+    for (const topic of cloudTopicsOf(data.topics)) {
+      this.#cloudTopics.push(topic);
+      this.player.keys.register(`cloud:${topic}`, this.player.fingerprint(topic));
     }
     this.#applyDecay(settings);
   }
@@ -107,24 +103,15 @@ export class RobotSession {
 
   /** The robot's body frame: base_link (or base_footprint), else the first child of the fixed frame. */
   get bodyFrame(): string | undefined {
-    const frames = this.player.tf.frames();
-    for (const name of ['base_link', 'base_footprint']) if (frames.some((f) => f.name === name)) return name;
-    return frames.find((f) => f.parent === this.fixedFrame)?.name;
+    return this.fixedFrame ? bodyFrameOf(this.player.tf, this.fixedFrame) : undefined;
   }
 
   /** Points the camera at the robot from `range` metres, from behind it and above. */
   lookAtRobot(range = 40): boolean {
     const body = this.bodyFrame;
-    const p = body ? this.frameEcef(body) : undefined;
-    if (!p || !body || !this.world) return false;
-    const g = ecefToGeodetic(p[0], p[1], p[2]);
-    const r = this.player.tf.lookup(this.world.fixedFrame, body, this.player.timeNs);
-    // The body's yaw in the fixed frame, turned into a compass bearing through the anchor.
-    const q = r.ok ? r.transform.rotation : new Float64Array([0, 0, 0, 1]);
-    const yawDeg = (Math.atan2(2 * (q[3] * q[2] + q[0] * q[1]), 1 - 2 * (q[1] * q[1] + q[2] * q[2])) * 180) / Math.PI;
-    const heading = this.world.anchor.origin.headingDeg - yawDeg;
-    this.renderer.setCamera({ globe: { lat: g.lat, lng: g.lon, altitude: g.height, range, heading, tilt: 42 } });
-    return true;
+    const view = body && this.world ? viewBehindFrame(this.player.tf, this.world, body, this.player.timeNs, { range }) : undefined;
+    if (view) this.renderer.setCamera({ globe: view });
+    return view !== undefined;
   }
 
   /** Called on any change of time or play state (the timeline redraws from it). */
@@ -167,8 +154,7 @@ export class RobotSession {
     if (u.changedLayers.includes('tf')) this.view.updateFrames(this.player.tf, this.player.timeNs);
     for (const topic of this.#cloudTopics) {
       if (!u.changedLayers.includes(`cloud:${topic}`)) continue;
-      const msgs = this.player.decay > 0n ? this.player.window(topic).map((m) => m.message) : [this.player.latest(topic)?.message];
-      this.view.updateClouds(topic, msgs.filter((m) => m?.kind === 'point-cloud' || m?.kind === 'laser-scan'), this.player.tf);
+      this.view.updateClouds(topic, cloudsAtPlayhead(this.player, topic), this.player.tf);
     }
   }
 

@@ -37,7 +37,7 @@ export class PointCloudLayer implements Layer {
   #clouds: PlacedCloud[] = [];
   #style: PointColorSettings;
   #gpu: {
-    ctx: LayerContext; pipeline: GPURenderPipeline; cloudLayout: GPUBindGroupLayout; mapGroup: GPUBindGroup; colormap: GPUBuffer;
+    ctx: LayerContext; pipeline: GPURenderPipeline; listPipeline: GPURenderPipeline; cloudLayout: GPUBindGroupLayout; mapGroup: GPUBindGroup; colormap: GPUBuffer;
     bounds: GPUComputePipeline; boundsLayout: GPUBindGroupLayout;
   } | undefined;
   readonly #cache = new Map<CloudWords, GpuCloud>();
@@ -86,18 +86,21 @@ export class PointCloudLayer implements Layer {
     });
     const colormap = resources.buffer(device, { label: `${this.id}-colormap`, size: 256 * 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
     device.queue.writeBuffer(colormap, 0, colormapTable(this.#style.colormap));
-    const pipeline = device.createRenderPipeline({
-      label: `${this.id}-points`,
+    const pipelineFor = (entryPoint: string, topology: GPUPrimitiveTopology) => device.createRenderPipeline({
+      label: `${this.id}-points-${topology}`,
       layout: device.createPipelineLayout({ bindGroupLayouts: [mapLayout, cloudLayout] }),
-      vertex: { module, entryPoint: 'pointVertex' },
+      vertex: { module, entryPoint },
       fragment: { module, entryPoint: 'pointFragment', targets: Object.values(sceneColorTargets()) },
       depthStencil: REVERSED_Z_DEPTH,
       multisample: { count: SCENE_SAMPLES },
-      primitive: { topology: 'triangle-list' },
+      primitive: { topology },
     });
+    const pipeline = pipelineFor('pointVertex', 'triangle-list');
+    // 1 px points need no quad: one vertex each (what a software rasteriser copes with best).
+    const listPipeline = pipelineFor('pointVertexList', 'point-list');
     const mapGroup = device.createBindGroup({ layout: mapLayout, entries: [{ binding: 0, resource: { buffer: colormap } }] });
     this.#cache.clear(); // a new device: every buffer is gone with the old one
-    this.#gpu = { ctx, pipeline, cloudLayout, mapGroup, colormap, bounds, boundsLayout };
+    this.#gpu = { ctx, pipeline, listPipeline, cloudLayout, mapGroup, colormap, bounds, boundsLayout };
     ctx.hook('compute', (encoder, frame) => this.#computeBounds(encoder, frame));
     ctx.hook('scene', (pass, frame) => this.#record(pass, frame));
   }
@@ -233,7 +236,9 @@ export class PointCloudLayer implements Layer {
     if (!this.#clouds.length) return;
     // Until the first bounds arrive, a neutral range (the reduction lands a frame later).
     const range = this.#range() ?? [0, 1];
-    pass.setPipeline(g.pipeline);
+    const s = this.#style;
+    const list = s.sizeUnit === 'px' && s.pointSize <= 1;
+    pass.setPipeline(list ? g.listPipeline : g.pipeline);
     pass.setBindGroup(0, g.mapGroup);
     for (const placed of this.#clouds) {
       const w = placed.words;
@@ -245,7 +250,7 @@ export class PointCloudLayer implements Layer {
       this.#writeParams(placed, frame, range);
       g.ctx.device.queue.writeBuffer(c.uniform, 0, this.#params);
       pass.setBindGroup(1, c.group);
-      pass.draw(6, w.count);
+      if (list) pass.draw(w.count); else pass.draw(6, w.count);
       this.#drawn += w.count;
     }
     this.#evict();

@@ -125,6 +125,22 @@ fn pointAt(base: u32) -> vec3f {
   return out;
 }
 
+/** One-pixel points as a point list: one vertex per point instead of a two-triangle quad. */
+@vertex fn pointVertexList(@builtin(vertex_index) vi: u32) -> VertexOut {
+  var out: VertexOut;
+  let base = vi * cloud.strideWords;
+  let p = pointAt(base);
+  out.corner = vec2f(0.0);
+  let invalidScalar = cloud.colorKind == 1u && !isFinite(bitcast<f32>(words[base + cloud.colorWord]));
+  if (!isFinite(p.x) || !isFinite(p.y) || !isFinite(p.z) || invalidScalar) {
+    out.pos = vec4f(0.0, 0.0, -2.0, 1.0);
+    return out;
+  }
+  out.pos = cloud.clipFromCloud * vec4f(p, 1.0);
+  out.color = pointColor(base, p);
+  return out;
+}
+
 struct FragmentOut {
   @location(0) color: vec4f,
   @location(1) mask: vec4f,
