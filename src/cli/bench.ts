@@ -1,8 +1,7 @@
 import { readFileSync } from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
-import { appendRun, type BenchRun } from './bench-report';
+import { appendRun, BENCH_INTRO, machineDescription, type BenchRun } from './bench-report';
 import { scenariosByName } from './bench-scenarios';
 import { ensureBuilt } from './ensure-build';
 import { openHarness } from './harness-driver';
@@ -12,21 +11,6 @@ import { HELSINKI_FLIGHT } from '../scenes/helsinki';
 // npm run bench [-- --frames 30 --warmup 3 --scenario globe --no-write]
 // Runs the benchmark scenarios in headless Chromium and records medians in BENCHMARKS.md.
 // `--from-json FILE` records a Deno run from a GPU machine instead (see BENCHMARKS.md).
-
-export const BENCH_INTRO = `# Benchmarks
-
-Medians over repeated frames; each frame is drawn and awaited to GPU completion. "CPU encode"
-is the time to prepare, encode and submit a frame; "GPU" comes from timestamp queries (n/a
-where the adapter has none). These machines are shared and noisy: compare numbers only
-within one run and one adapter. A benchmark is never a pass/fail test.
-
-- In Chromium (WebGPU on SwiftShader here): \`npm run bench\`.
-- On a GPU machine, in Deno (WebGPU on wgpu): \`bash ../shared/gpu/prepare.sh\`, then
-  \`npm run bench:deno-bundle\` (writes \`.gpu/bench.js\`), then run
-  \`bash .gpu/run.sh .gpu/bench.js\` there with \`.gpu\` carried (the device tool); it prints one
-  JSON line per scenario and writes \`$OUT/bench.json\`; record it with
-  \`npm run bench -- --from-json bench.json --runtime "Deno 2.x / wgpu" --machine "..."\`.
-`;
 
 async function main(): Promise<void> {
   const { values } = parseArgs({
@@ -69,11 +53,10 @@ async function main(): Promise<void> {
       );
       console.log(JSON.stringify({ scenario: 'helsinki-flight', ...f, errors: f.errors.length }));
     }
-    const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
     const run: BenchRun = {
       date,
       runtime: `Chromium ${browser?.version() ?? ''} (headless)`.trim(),
-      machine: `${cpu}, ${os.cpus().length} cores, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, ${os.platform()}`,
+      machine: machineDescription(),
       results,
       notes,
     };
