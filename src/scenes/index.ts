@@ -3,6 +3,7 @@ import { globeScene } from './globe';
 import { googleScene } from './google';
 import { helsinkiScene } from './helsinki';
 import { helsinkiDriveScene } from './helsinki-drive';
+import { pointcloudFileScene } from './pointcloud-file';
 import { precisionQuadScene } from './precision-quad';
 import type { SceneDefinition } from './scene-types';
 import { streetScene } from './street';
@@ -13,7 +14,7 @@ export type { SceneDefinition, SceneParams } from './scene-types';
 
 /** The named scenes shared by the viewer, the render CLI, the render tests and the benchmarks. */
 export const SCENES: Record<string, SceneDefinition> = Object.fromEntries(
-  [globeScene, streetScene, precisionQuadScene, tonemapSwatchesScene, drawCallsScene, tilesSampleScene, googleScene, helsinkiScene, helsinkiDriveScene].map((s) => [s.name, s]),
+  [globeScene, streetScene, precisionQuadScene, tonemapSwatchesScene, drawCallsScene, tilesSampleScene, googleScene, helsinkiScene, helsinkiDriveScene, pointcloudFileScene].map((s) => [s.name, s]),
 );
 
 export function sceneByName(name: string): SceneDefinition {
