@@ -1,9 +1,6 @@
-import { cloudWords } from '../layers/points/cloud-words';
-import { chooseDefaultColor, type PointColorMode } from '../layers/points/color-modes';
+import type { PointColorMode, PointColorSettings } from '../layers/points/color-modes';
 import { isColormapName } from '../layers/points/colormaps';
-import { PointCloudLayer } from '../layers/points/point-cloud-layer';
-import { multiply } from '../core/mat4';
-import { openPointCloudFile, placeOnGlobe } from '../sources/pointcloud-files/index';
+import { openFileCloud } from './robot/file-cloud';
 import { num, type SceneDefinition, type SceneParams } from './scene-types';
 
 // A point-cloud file (PCD, PLY, LAS/LAZ) on the globe: placed by the CRS it states, else at an
@@ -25,18 +22,12 @@ export const pointcloudFileScene: SceneDefinition = {
   },
   layers: async (p) => {
     const url = new URL(typeof p.url === 'string' ? p.url : DEFAULT_URL, typeof location !== 'undefined' ? location.href : 'http://127.0.0.1/').href;
-    const file = await openPointCloudFile(url);
-    // The user origin wins only when given; a file with a CRS places itself.
-    const placement = placeOnGlobe(file, file.crs && p.lat === undefined ? undefined : origin(p));
-    if (!placement.ecefFromCloud) throw new Error(`${file.name}: ${placement.reason}`);
-    const style = chooseDefaultColor(file.cloud);
+    const style: Partial<PointColorSettings> = { pointSize: num(p, 'size', 2) };
     if (typeof p.color === 'string' && ['field', 'axis', 'rgb', 'solid'].includes(p.color)) style.mode = p.color as PointColorMode;
     if (typeof p.field === 'string') style.field = p.field;
     if (typeof p.colormap === 'string' && isColormapName(p.colormap)) style.colormap = p.colormap;
-    style.pointSize = num(p, 'size', 2);
-    const layer = new PointCloudLayer(`file:${file.name}`, style);
-    const words = cloudWords(file.cloud, style);
-    layer.setClouds([{ words, ecefFromCloud: multiply(new Float64Array(16), placement.ecefFromCloud, words.frameFromPoints) }]);
+    // A file with a CRS places itself unless a position is given.
+    const { layer } = await openFileCloud(url, { origin: p.lat === undefined ? undefined : origin(p), fallbackOrigin: origin(p), style });
     return [layer];
   },
 };

@@ -6,6 +6,8 @@ import type { Renderer } from '../../engine/renderer';
 import type { MapOrigin } from '../../core/tf/anchor';
 import type { McapInput } from '../../sources/mcap/open';
 import { LiveSession } from './live-session';
+import { isPointCloudFileName, openFileCloud } from '../../scenes/robot/file-cloud';
+import { ecefToGeodetic } from '../../core/wgs84';
 import { RobotSession } from './robot-session';
 import { defaultSceneSettings, type RobotSceneSettings } from '../../scenes/robot/scene-settings';
 import { TimelineView } from './timeline-view';
@@ -41,7 +43,7 @@ export class RobotPanel {
     this.problems.id = 'robot-problems';
     this.controls.id = 'open-recording';
     this.controls.innerHTML = `
-      <label class="file">Open MCAP…<input type="file" id="recording-file" accept=".mcap" hidden></label>
+      <label class="file">Open file…<input type="file" id="recording-file" accept=".mcap,.pcd,.ply,.las,.laz" hidden></label>
       <input type="url" id="recording-url" placeholder="https://…/recording.mcap" aria-label="Recording URL">
       <button type="submit">Open URL</button>`;
     this.liveForm.id = 'connect-live';
@@ -104,7 +106,30 @@ export class RobotPanel {
     while (this.problems.children.length > 8) this.problems.firstElementChild!.remove();
   }
 
+  /** Adds a point-cloud file (PCD, PLY, LAS/LAZ) as a layer, beside whatever else is open. */
+  async openPointCloud(input: File | string): Promise<void> {
+    const name = input instanceof File ? input.name : input;
+    try {
+      // Without a CRS or an origin, the cloud goes where the camera looks.
+      const cam = this.renderer.cameraMatrices;
+      const g = ecefToGeodetic(cam.eye[0], cam.eye[1], cam.eye[2]);
+      const look = this.renderer.camera;
+      const fallback = 'globe' in look ? { lat: look.globe.lat, lng: look.globe.lng, altitude: look.globe.altitude } : { lat: g.lat, lng: g.lon, altitude: 0 };
+      const { layer, file } = await openFileCloud(input, { name, origin: this.opts.userOrigin, fallbackOrigin: fallback });
+      this.renderer.addLayer(layer);
+      for (const w of file.warnings) this.problem(`${file.name}: ${w}`);
+      this.progress.textContent = `${file.name}: ${file.cloud.width * file.cloud.height} points (${file.format})`;
+    } catch (err) {
+      this.problem(err instanceof Error ? err.message : String(err));
+    }
+  }
+
   async open(input: McapInput): Promise<RobotSession | undefined> {
+    const fileName = input instanceof File ? input.name : typeof input === 'string' ? input : '';
+    if ((input instanceof File || typeof input === 'string') && isPointCloudFileName(fileName)) {
+      await this.openPointCloud(input);
+      return undefined;
+    }
     const ticket = ++this.#opening;
     this.close();
     this.problems.replaceChildren();
