@@ -43,6 +43,12 @@ export async function acquireDevice(opts: { powerPreference?: GPUPowerPreference
   const timestamps = adapter.features.has('timestamp-query');
   const device = await adapter.requestDevice({
     requiredFeatures: timestamps ? ['timestamp-query'] : [],
+    // Point clouds bind their own bytes as one storage buffer: ask for what the adapter has
+    // (the defaults stop at 128 MiB, 8 M points of 16 bytes).
+    requiredLimits: {
+      maxStorageBufferBindingSize: adapter.limits.maxStorageBufferBindingSize,
+      maxBufferSize: adapter.limits.maxBufferSize,
+    },
     label: 'worldframe',
   });
   return { device, adapter: summarizeAdapter(adapter.info), timestamps };

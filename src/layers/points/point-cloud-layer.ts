@@ -31,7 +31,8 @@ interface GpuCloud {
 }
 
 const PARAM_BYTES = d.sizeOf(CloudParams);
-const KEEP_BYTES = 256 * 1024 * 1024;
+/** Buffers of clouds no longer shown are kept (for scrubbing back) up to this much. */
+const KEEP_BYTES = 96 * 1024 * 1024;
 
 export class PointCloudLayer implements Layer {
   #clouds: PlacedCloud[] = [];
@@ -41,6 +42,7 @@ export class PointCloudLayer implements Layer {
     bounds: GPUComputePipeline; boundsLayout: GPUBindGroupLayout;
   } | undefined;
   readonly #cache = new Map<CloudWords, GpuCloud>();
+  readonly #tooBig = new WeakSet<CloudWords>();
   readonly #params = new ArrayBuffer(PARAM_BYTES);
   readonly #f32 = new Float32Array(this.#params);
   readonly #u32 = new Uint32Array(this.#params);
@@ -62,10 +64,13 @@ export class PointCloudLayer implements Layer {
     this.#gpu?.ctx.requestRender();
   }
 
-  /** The clouds to draw now (one, or the last N seconds of them with decay). */
-  setClouds(clouds: PlacedCloud[]): void {
+  /**
+   * The clouds to draw now (one, or the last N seconds of them with decay). From a prepare
+   * hook, pass `{ requestRender: false }`: that frame is being drawn already.
+   */
+  setClouds(clouds: PlacedCloud[], opts: { requestRender?: boolean } = {}): void {
     this.#clouds = clouds;
-    this.#gpu?.ctx.requestRender();
+    if (opts.requestRender !== false) this.#gpu?.ctx.requestRender();
   }
 
   attach(ctx: LayerContext): void {
@@ -110,11 +115,18 @@ export class PointCloudLayer implements Layer {
     this.#cache.clear();
   }
 
-  #gpuCloud(words: CloudWords): GpuCloud {
+  #gpuCloud(words: CloudWords): GpuCloud | undefined {
     const g = this.#gpu!;
     let c = this.#cache.get(words);
     if (c) return c;
     const { device, resources } = g.ctx;
+    if (words.byteLength > device.limits.maxStorageBufferBindingSize) {
+      if (!this.#tooBig.has(words)) {
+        this.#tooBig.add(words);
+        g.ctx.reportError(`a cloud of ${words.count} points (${words.byteLength} bytes) is larger than this GPU binds at once (${device.limits.maxStorageBufferBindingSize} bytes); not drawn`);
+      }
+      return undefined;
+    }
     const bytes = Math.max(16, words.byteLength);
     const buffer = resources.buffer(device, { label: `${this.id}-cloud`, size: Math.ceil(bytes / 4) * 4, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
     // The message's own bytes, straight from its ArrayBuffer (no CPU pass over the points).
@@ -184,6 +196,7 @@ export class PointCloudLayer implements Layer {
       const w = placed.words;
       if (w.count === 0 || this.#kind(w) === COLOR_KIND.solid) continue;
       const c = this.#gpuCloud(w);
+      if (!c) continue;
       const key = this.#boundsKey(placed);
       if (c.boundsKey === key && (c.bounds || c.boundsPending)) continue;
       c.boundsKey = key;
@@ -244,6 +257,7 @@ export class PointCloudLayer implements Layer {
       const w = placed.words;
       if (w.count === 0) continue;
       const c = this.#gpuCloud(w);
+      if (!c) continue;
       this.#cache.delete(w);
       this.#cache.set(w, c);
       c.lastFrame = this.#frame;
