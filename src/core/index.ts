@@ -8,3 +8,5 @@ export * from './projection.js';
 export * from './frustum.js';
 export * from './tf/index.js';
 export * as player from './player/index.js';
+export * as sun from './sun/index.js';
+export * as robotCamera from './robot-camera/index.js';

@@ -13,5 +13,13 @@ describe('src/core barrel', () => {
     for (const name of ['create', 'identity', 'multiply', 'invert', 'rigidInvert', 'translation', 'lookAt', 'transformPoint', 'transformDirection', 'transformVec4']) {
       expect(typeof (core.mat4 as Record<string, unknown>)[name], name).toBe('function');
     }
+    for (const [ns, names] of [
+      ['player', ['Player', 'PlaybackClock', 'LiveState', 'resolveWorldAnchor', 'densityBins']],
+      ['sun', ['sunDirectionEcef', 'localApparentSolarTime', 'skyAmbient']],
+      ['robotCamera', ['robotCameraMatrices', 'applyZoom', 'parseCameraState', 'serializeCameraState']],
+    ] as const) {
+      for (const name of names) expect(typeof (core[ns] as Record<string, unknown>)[name], `${ns}.${name}`).toBe('function');
+    }
+    for (const name of ['anchorFromOrigin', 'anchorFromGnss']) expect(typeof (core as Record<string, unknown>)[name], name).toBe('function');
   });
 });
