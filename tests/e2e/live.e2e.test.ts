@@ -22,7 +22,7 @@ const RECORDING = path.resolve('assets/generated/demo-recording/helsinki-drive.c
 type Probe = { __worldframe: { robot: { live?: LiveProbe } } };
 interface LiveProbe {
   timeNs: bigint | undefined;
-  frames: { world?: unknown };
+  view: { world?: unknown };
   frameEcef(frame: string): [number, number, number] | undefined;
   client: { state: string; stats(): { received: number; dropped: number; resets: number; queued: number; connects: number } };
 }
@@ -38,7 +38,7 @@ describe('live Foxglove WebSocket in the viewer', () => {
   const live = () => page.evaluate(() => {
     const l = (window as unknown as Probe).__worldframe.robot.live;
     if (!l) return undefined;
-    return { ...l.client.stats(), state: l.client.state, t: String(l.timeNs ?? ''), anchored: l.frames.world !== undefined, base: l.frameEcef('base_link') };
+    return { ...l.client.stats(), state: l.client.state, t: String(l.timeNs ?? ''), anchored: l.view.world !== undefined, base: l.frameEcef('base_link') };
   });
 
   beforeAll(async () => {
