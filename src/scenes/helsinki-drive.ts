@@ -3,7 +3,7 @@ import { isColormapName } from '../layers/points/colormaps';
 import type { PointColorSettings } from '../layers/points/color-modes';
 import { openRecordingPlayer } from '../sources/mcap/recording-player';
 import { helsinkiScene } from './helsinki';
-import { cloudsAtPlayhead, cloudTopicsOf } from './robot/cloud-topics';
+import { calibrationsAtPlayhead, calibrationTopicsOf, cloudsAtPlayhead, cloudTopicsOf, depthAtPlayhead, imageTopicsOf } from './robot/cloud-topics';
 import { RobotSceneView } from './robot/robot-scene-view';
 import { bodyFrameOf, viewBehindFrame } from './robot/robot-view-camera';
 import { defaultSceneSettings } from './robot/scene-settings';
@@ -44,6 +44,13 @@ export const helsinkiDriveScene: SceneDefinition = {
       const msgs = cloudsAtPlayhead(player, topic);
       view.cloudLayer(topic, msgs[0]).setStyle(style);
       view.updateClouds(topic, msgs, player.tf);
+    }
+    if (p.depth) {
+      const calibrations = calibrationsAtPlayhead(player, calibrationTopicsOf(topics));
+      for (const topic of imageTopicsOf(topics)) {
+        view.cloudLayer(topic).setStyle({ mode: 'field', pointSize: num(p, 'size', 3), colormap: style.colormap ?? 'turbo' });
+        view.updateDepth(topic, depthAtPlayhead(player, topic), calibrations, player.tf);
+      }
     }
     const body = bodyFrameOf(player.tf, world.fixedFrame);
     const cam = body ? viewBehindFrame(player.tf, world, body, player.timeNs, { range: num(p, 'range', 35), tilt: num(p, 'tilt', 42) }) : undefined;

@@ -36,6 +36,22 @@ describe('point clouds', () => {
     await expectGolden('helsinki-drive-decay', { scene: 'helsinki-drive', params: { t: 20, decay: 1, size: 1 }, width: 320, height: 200, settleMs: 60_000 });
   });
 
+  test('the depth camera back-projected on the GPU: points ahead of the robot, coloured by depth', async () => {
+    const req = (depth: number): HarnessRenderRequest => ({ scene: 'helsinki-drive', params: { t: 20, size: 2, depth }, width: 240, height: 150, settleMs: 60_000 });
+    const on = await render(req(1));
+    const off = await render(req(0));
+    let ahead = 0, behind = 0;
+    for (let i = 0; i < on.data.length; i += 4) {
+      const d = Math.abs(on.data[i] - off.data[i]) + Math.abs(on.data[i + 1] - off.data[i + 1]) + Math.abs(on.data[i + 2] - off.data[i + 2]);
+      if (d > 30) { if ((i / 4 / on.width) < on.height / 2) ahead++; else behind++; }
+    }
+    // The camera looks up the street from behind the robot: the depth camera looks forward.
+    expect(ahead).toBeGreaterThan(150);
+    expect(behind).toBeLessThan(ahead / 10);
+    const result = compareWithGolden('helsinki-drive-depth', on);
+    expect(result.ok, result.message).toBe(true);
+  });
+
   test('the protobuf recording draws what the ROS 2 one draws', async () => {
     const req = (encoding: string): HarnessRenderRequest => ({ scene: 'helsinki-drive', params: { t: 20, decay: 1, size: 1, encoding }, width: 320, height: 200, settleMs: 60_000 });
     const cdr = await render(req('cdr'));

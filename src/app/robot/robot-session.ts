@@ -7,7 +7,7 @@ import { resolveWorldAnchor, mapOriginFromMetadata, type WorldAnchorResult } fro
 import { bodyFrameOf, viewBehindFrame } from '../../scenes/robot/robot-view-camera';
 import type { Renderer } from '../../engine/renderer';
 import { RobotSceneView } from '../../scenes/robot/robot-scene-view';
-import { cloudsAtPlayhead, cloudTopicsOf } from '../../scenes/robot/cloud-topics';
+import { calibrationsAtPlayhead, calibrationTopicsOf, cloudsAtPlayhead, cloudTopicsOf, depthAtPlayhead, imageTopicsOf } from '../../scenes/robot/cloud-topics';
 import { defaultSceneSettings, type RobotSceneSettings } from '../../scenes/robot/scene-settings';
 import { openRecordingPlayer, type RecordingPlayer } from '../../sources/mcap/recording-player';
 import type { McapInput } from '../../sources/mcap/open';
@@ -48,10 +48,17 @@ export class RobotSession {
       this.#cloudTopics.push(topic);
       this.player.keys.register(`cloud:${topic}`, this.player.fingerprint(topic));
     }
+    this.#calibrationTopics = calibrationTopicsOf(data.topics);
+    for (const topic of imageTopicsOf(data.topics)) {
+      this.#imageTopics.push(topic);
+      this.player.keys.register(`depth:${topic}`, this.player.fingerprint(topic));
+    }
     this.#applyDecay(settings);
   }
 
   readonly #cloudTopics: string[] = [];
+  readonly #imageTopics: string[] = [];
+  #calibrationTopics: string[] = [];
 
   #applyDecay(settings: RobotSceneSettings): void {
     this.player.setDecay(BigInt(Math.round(Math.max(0, settings.decaySeconds) * 1e9)));
@@ -155,6 +162,11 @@ export class RobotSession {
     for (const topic of this.#cloudTopics) {
       if (!u.changedLayers.includes(`cloud:${topic}`)) continue;
       this.view.updateClouds(topic, cloudsAtPlayhead(this.player, topic), this.player.tf);
+    }
+    for (const topic of this.#imageTopics) {
+      if (!u.changedLayers.includes(`depth:${topic}`)) continue;
+      const depth = depthAtPlayhead(this.player, topic);
+      if (depth) this.view.updateDepth(topic, depth, calibrationsAtPlayhead(this.player, this.#calibrationTopics), this.player.tf);
     }
   }
 

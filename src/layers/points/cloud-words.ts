@@ -27,6 +27,8 @@ export interface CloudWords {
   reason?: string;
   /** frame_from_points: the cloud's own pose in its header frame. */
   frameFromPoints: Mat4;
+  /** A depth image (one f32 of metres per pixel) the shader back-projects through a pinhole. */
+  depth?: { fx: number; fy: number; cx: number; cy: number; width: number; height: number; stride: number };
 }
 
 const SCALAR_KIND: Record<string, number> = {

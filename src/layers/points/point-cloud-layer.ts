@@ -171,6 +171,10 @@ export class PointCloudLayer implements Layer {
     this.#f32.set([range[0], range[1], s.pointSize, s.sizeUnit === 'm' ? 1 : 0], 24);
     this.#f32.set([cam.width, cam.height, cam.proj[5] * cam.height * 0.5, s.shape === 'round' ? 1 : 0], 28);
     this.#u32.set([w.strideWords, w.xWord, w.yWord, w.zWord, w.color?.word ?? 0, this.#kind(w), w.color?.byte ?? 0, w.count], 32);
+    const dp = w.depth;
+    this.#f32.set(dp ? [dp.fx, dp.fy, dp.cx, dp.cy] : [0, 0, 0, 0], 40);
+    this.#u32.set(dp ? [dp.width, dp.height, dp.stride] : [0, 0, 0], 44);
+    this.#f32[47] = 1; // depth scale: the words already hold metres
   }
 
   /** Row `axis` of fixed_from_cloud: the value stays put in the fixed frame as the robot moves. */

@@ -1,6 +1,7 @@
 import tgpu from 'typegpu';
 import * as d from 'typegpu/data';
 import { floatKeyGpu } from './float-key';
+import { backProjectPixel, DepthCloudParams, isFloatDepthReturn, slotPixel } from '../depth/back-project';
 
 // The point shader, in WGSL through TypeGPU. A cloud is bound as the message's own bytes
 // (array<u32>): each point is `strideWords` words, x/y/z/colour read at their word offsets and
@@ -28,6 +29,8 @@ export const CloudParams = d.struct({
   /** Byte of the colour word a sub-word scalar starts at (little-endian). */
   colorByte: d.u32,
   count: d.u32,
+  /** A depth image back-projected here (stride > 0), else stride 0: a packed cloud. */
+  depth: DepthCloudParams,
 });
 
 const template = /* wgsl */ `
@@ -98,14 +101,28 @@ fn pointColor(base: u32, p: vec3f) -> vec4f {
   return mapScalar(pointScalar(base, p));
 }
 
-fn pointAt(base: u32) -> vec3f {
-  return vec3f(bitcast<f32>(words[base + cloud.xWord]), bitcast<f32>(words[base + cloud.yWord]), bitcast<f32>(words[base + cloud.zWord]));
+/** Where point ii's record starts: its slot, or for a depth image its pixel. */
+fn pointBase(ii: u32) -> u32 {
+  if (cloud.depth.stride == 0u) { return ii * cloud.strideWords; }
+  let px = slotPixel(cloud.depth, ii);
+  return px.y * cloud.depth.width + px.x;
+}
+
+/** The point, or NaN where it is no point (no depth return). */
+fn pointAt(ii: u32, base: u32) -> vec3f {
+  if (cloud.depth.stride == 0u) {
+    return vec3f(bitcast<f32>(words[base + cloud.xWord]), bitcast<f32>(words[base + cloud.yWord]), bitcast<f32>(words[base + cloud.zWord]));
+  }
+  let bits = words[base];
+  // A NaN made at run time (a constant NaN is a compile error): the callers cull it.
+  if (!isFloatDepthReturn(bits)) { return vec3f(bitcast<f32>(bits | 0x7fc00000u)); }
+  return backProjectPixel(cloud.depth, slotPixel(cloud.depth, ii), bitcast<f32>(bits));
 }
 
 @vertex fn pointVertex(@builtin(vertex_index) vi: u32, @builtin(instance_index) ii: u32) -> VertexOut {
   var out: VertexOut;
-  let base = ii * cloud.strideWords;
-  let p = pointAt(base);
+  let base = pointBase(ii);
+  let p = pointAt(ii, base);
   let corner = CORNERS[vi];
   out.corner = corner;
   if (!isFinite(p.x) || !isFinite(p.y) || !isFinite(p.z)) {
@@ -128,8 +145,8 @@ fn pointAt(base: u32) -> vec3f {
 /** One-pixel points as a point list: one vertex per point instead of a two-triangle quad. */
 @vertex fn pointVertexList(@builtin(vertex_index) vi: u32) -> VertexOut {
   var out: VertexOut;
-  let base = vi * cloud.strideWords;
-  let p = pointAt(base);
+  let base = pointBase(vi);
+  let p = pointAt(vi, base);
   out.corner = vec2f(0.0);
   let invalidScalar = cloud.colorKind == 1u && !isFinite(bitcast<f32>(words[base + cloud.colorWord]));
   if (!isFinite(p.x) || !isFinite(p.y) || !isFinite(p.z) || invalidScalar) {
@@ -162,8 +179,8 @@ const boundsTemplate = /* wgsl */ `
 /** Min and max of the colour scalar as order-preserving keys: one atomic pair, no sort. */
 @compute @workgroup_size(256) fn boundsMain(@builtin(global_invocation_id) id: vec3u) {
   if (id.x >= cloud.count) { return; }
-  let base = id.x * cloud.strideWords;
-  let p = pointAt(base);
+  let base = pointBase(id.x);
+  let p = pointAt(id.x, base);
   if (!isFinite(p.x) || !isFinite(p.y) || !isFinite(p.z)) { return; }
   let v = pointScalar(base, p);
   if (!isFinite(v)) { return; }
@@ -174,6 +191,6 @@ const boundsTemplate = /* wgsl */ `
 `;
 
 export const pointBoundsShaderCode = (): string =>
-  tgpu.resolve({ template: template.replace(/@vertex[\s\S]*$/, '') + boundsTemplate, externals: { CloudParams, floatKeyGpu } });
+  tgpu.resolve({ template: template.replace(/@vertex[\s\S]*$/, '') + boundsTemplate, externals: { CloudParams, floatKeyGpu, slotPixel, backProjectPixel, isFloatDepthReturn } });
 
-export const pointShaderCode = (): string => tgpu.resolve({ template, externals: { CloudParams } });
+export const pointShaderCode = (): string => tgpu.resolve({ template, externals: { CloudParams, slotPixel, backProjectPixel, isFloatDepthReturn } });

@@ -1,6 +1,7 @@
 // Which topics draw as point clouds, and which of their messages show at the playhead.
 
-import type { LaserScan, PointCloud } from '../../core/messages/index';
+import type { CameraCalibration, CompressedImage, LaserScan, PointCloud, RawImage } from '../../core/messages/index';
+import { isDepthImage } from '../../layers/depth/depth-image';
 import type { Player } from '../../core/player/player';
 import { normalizeSchemaName } from '../../sources/decode/schema-name';
 import type { RecordingTopic } from '../../sources/mcap/recording-player';
@@ -15,4 +16,32 @@ export function cloudTopicsOf(topics: readonly RecordingTopic[]): string[] {
 export function cloudsAtPlayhead(player: Player, topic: string): (PointCloud | LaserScan)[] {
   const msgs = player.decay > 0n ? player.window(topic).map((m) => m.message) : [player.latest(topic)?.message];
   return msgs.filter((m): m is PointCloud | LaserScan => m?.kind === 'point-cloud' || m?.kind === 'laser-scan');
+}
+
+const IMAGE_SCHEMAS = new Set(['sensor_msgs/Image', 'foxglove.RawImage', 'sensor_msgs/CompressedImage', 'foxglove.CompressedImage']);
+const CALIBRATION_SCHEMAS = new Set(['sensor_msgs/CameraInfo', 'foxglove.CameraCalibration']);
+
+/** Image topics that may carry depth (each message is checked by its encoding). */
+export function imageTopicsOf(topics: readonly RecordingTopic[]): string[] {
+  return topics.filter((t) => t.mode !== 'skipped' && IMAGE_SCHEMAS.has(normalizeSchemaName(t.schemaName))).map((t) => t.topic);
+}
+
+export function calibrationTopicsOf(topics: readonly RecordingTopic[]): string[] {
+  return topics.filter((t) => t.mode !== 'skipped' && CALIBRATION_SCHEMAS.has(normalizeSchemaName(t.schemaName))).map((t) => t.topic);
+}
+
+/** The depth image at the playhead, if the topic's current message is one. */
+export function depthAtPlayhead(player: Player, topic: string): RawImage | CompressedImage | undefined {
+  const m = player.latest(topic)?.message;
+  return (m?.kind === 'raw-image' || m?.kind === 'compressed-image') && isDepthImage(m) ? m : undefined;
+}
+
+/** The calibrations current at the playhead, for joining depth images by frame_id. */
+export function calibrationsAtPlayhead(player: Player, topics: readonly string[]): CameraCalibration[] {
+  const out: CameraCalibration[] = [];
+  for (const t of topics) {
+    const m = player.latest(t)?.message;
+    if (m?.kind === 'camera-calibration') out.push(m);
+  }
+  return out;
 }

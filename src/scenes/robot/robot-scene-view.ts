@@ -16,6 +16,10 @@ import { transformToMat4 } from '../../core/tf/transform';
 import { cloudWords, type CloudWords } from '../../layers/points/cloud-words';
 import { chooseDefaultColor, type PointColorSettings } from '../../layers/points/color-modes';
 import { PointCloudLayer, type PlacedCloud } from '../../layers/points/point-cloud-layer';
+import type { CameraCalibration, CompressedImage, RawImage } from '../../core/messages/index';
+import { decodeDepthImage } from '../../layers/depth/depth-image';
+import { joinCamera } from '../../layers/depth/camera-join';
+import { depthWords } from '../../layers/points/depth-words';
 
 const IDENTITY = new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 const EMPTY: LineSet = { positions: new Float32Array(0), colors: new Float32Array(0) };
@@ -118,6 +122,31 @@ export class RobotSceneView {
       placed.push({ words: cw.words, ecefFromCloud, fixedFromCloud });
     }
     layer.setClouds(placed);
+  }
+
+  /**
+   * A depth image as a cloud: decoded to metres, joined to its calibration by frame_id, placed
+   * by TF at its stamp and back-projected on the GPU, coloured by depth.
+   */
+  updateDepth(topic: string, msg: RawImage | CompressedImage | undefined, calibrations: readonly CameraCalibration[], tf: TfBuffer): void {
+    const w = this.#world;
+    const layer = this.cloudLayer(topic);
+    if (!msg || !w) { layer.setClouds([]); return; }
+    let cw = this.#words.get(msg)?.words;
+    if (!cw) {
+      const decoded = decodeDepthImage(msg);
+      if (!decoded.ok) { this.onStatus(`${topic}: ${decoded.reason}`); return; }
+      const joined = joinCamera(decoded.image, calibrations);
+      if (!joined.ok) { this.onStatus(`${topic}: ${joined.reason}`); return; }
+      cw = depthWords(decoded.image, joined.intrinsics);
+      this.#words.set(msg, { field: 'depth', words: cw });
+    }
+    if (tf.lookupInto(this.#tr, w.fixedFrame, msg.frameId, msg.stamp) !== 'ok') {
+      this.onStatus(`${topic}: ${tf.lastFailure().message}`);
+      return;
+    }
+    const fixedFromCloud = transformToMat4(new Float64Array(16), this.#tr);
+    layer.setClouds([{ words: cw, ecefFromCloud: multiply(new Float64Array(16), w.anchor.ecefFromMap, fixedFromCloud), fixedFromCloud }]);
   }
 
   /** ECEF position (f64, metres) of a frame's origin at t; undefined when it cannot be placed. */
