@@ -8,6 +8,7 @@ import { eyeAltitude } from '../core/camera';
 import { formatLayerStats, formatStats } from './stats-text';
 import { showNoWebGPU } from './no-webgpu';
 import { RobotPanel } from './robot/robot-panel';
+import { colormapNames, type ColormapName } from '../layers/points/colormaps';
 import { parseMapOrigin } from '../core/player/world-anchor';
 
 // The viewer: a full-window canvas, a control panel and live stats, over the public API only.
@@ -108,6 +109,26 @@ async function main(): Promise<void> {
   scene.addBinding(robot.settings.grid, 'visible', { label: 'grid' }).on('change', changed);
   scene.addBinding(robot.settings.grid, 'halfSize', { label: 'grid half size', min: 5, max: 500, step: 5 }).on('change', changed);
   scene.addBinding(robot.settings.grid, 'spacing', { label: 'grid spacing', min: 0.25, max: 20, step: 0.25 }).on('change', changed);
+  scene.addBinding(robot.settings, 'decaySeconds', { label: 'cloud decay (s)', min: 0, max: 10, step: 0.5 }).on('change', changed);
+  // Point style for every cloud of the open session (per-topic settings come with the layer panel).
+  const points = { colormap: 'turbo' as ColormapName, size: 2, unit: 'px' as 'px' | 'm' };
+  const restyle = () => {
+    const view = robot.session?.view ?? robot.live?.view;
+    for (const topic of view?.cloudTopics ?? []) {
+      view!.cloudLayer(topic).setStyle({ colormap: points.colormap, pointSize: points.size, sizeUnit: points.unit });
+    }
+  };
+  scene.addBinding(points, 'colormap', { options: Object.fromEntries(colormapNames.map((c) => [c, c])) }).on('change', restyle);
+  scene.addBinding(points, 'size', { label: 'point size', min: 0.05, max: 10, step: 0.05 }).on('change', restyle);
+  scene.addBinding(points, 'unit', { label: 'size unit', options: { pixels: 'px', metres: 'm' } }).on('change', restyle);
+  // The look chain: AO and eye-dome lighting, saturation (the globe starts without them).
+  const lookFolder = pane.addFolder({ title: 'Look', expanded: false });
+  const knobs = { ssao: renderer.look.ssao.enabled, edl: renderer.look.edl.enabled, edlOnPoints: renderer.look.edl.onPoints, saturation: renderer.look.saturation };
+  const relook = () => renderer.setLook({ ssao: { enabled: knobs.ssao }, edl: { enabled: knobs.edl, onPoints: knobs.edlOnPoints }, saturation: knobs.saturation });
+  lookFolder.addBinding(knobs, 'ssao', { label: 'SSAO' }).on('change', relook);
+  lookFolder.addBinding(knobs, 'edl', { label: 'eye-dome lighting' }).on('change', relook);
+  lookFolder.addBinding(knobs, 'edlOnPoints', { label: 'EDL on points' }).on('change', relook);
+  lookFolder.addBinding(knobs, 'saturation', { min: 0, max: 2, step: 0.01 }).on('change', relook);
   if (query.has('ws')) robot.connect(query.get('ws')!);
   const recording = query.has('ws') ? null : query.get('recording') ?? (sceneName === DEFAULT_SCENE && !query.has('url') && !query.has('norecording') ? DEMO_RECORDING : null);
   if (recording) await robot.open(new URL(recording, location.href).href);

@@ -95,7 +95,7 @@ export class RobotPanel {
 
   /** Applies changed settings to whatever is open. */
   settingsChanged(): void {
-    this.#session?.view.redraw();
+    this.#session?.settingsChanged();
     this.#live?.view.redraw();
   }
 

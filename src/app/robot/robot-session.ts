@@ -64,6 +64,14 @@ export class RobotSession {
     this.player.setDecay(BigInt(Math.round(Math.max(0, settings.decaySeconds) * 1e9)));
   }
 
+  /** The panel changed the settings: the decay window, then a redraw with what is loaded. */
+  settingsChanged(): void {
+    this.#applyDecay(this.view.settings);
+    this.#refresh();
+    void this.player.settled().then(() => { this.#refresh(); this.view.redraw(); });
+    this.view.redraw();
+  }
+
   static async open(input: McapInput, renderer: Renderer, opts: RobotSessionOptions = {}): Promise<RobotSession> {
     const status = (m: string) => opts.onStatus?.(m);
     opts.onProgress?.('opening the recording…');
