@@ -124,8 +124,15 @@ describe('npm start opens the demo recording over Helsinki', () => {
 
   it('paused, the view draws nothing', async () => {
     await page.evaluate(() => (window as unknown as Probe).__worldframe.robot.session!.pause());
-    await page.waitForTimeout(1500); // let tiles finish
-    const n = await page.evaluate(() => (window as unknown as Probe).__worldframe.framesDrawn);
+    // Let what is still arriving (tiles, a colour-range readback) land: wait for 1.5 s without a frame.
+    const frames = () => page.evaluate(() => (window as unknown as Probe).__worldframe.framesDrawn);
+    let last = await frames(), since = Date.now();
+    for (const end = Date.now() + 30_000; Date.now() < end && Date.now() - since < 1500;) {
+      await page.waitForTimeout(100);
+      const now = await frames();
+      if (now !== last) { last = now; since = Date.now(); }
+    }
+    const n = await frames();
     await page.waitForTimeout(1000);
     expect(await page.evaluate(() => (window as unknown as Probe).__worldframe.framesDrawn)).toBe(n);
     expect(errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
