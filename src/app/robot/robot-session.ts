@@ -40,6 +40,7 @@ export class RobotSession {
     readonly data: RecordingPlayer,
     readonly world: WorldAnchorResult | undefined,
     settings: RobotSceneSettings,
+    private readonly onStatus: (m: string) => void,
   ) {
     this.view = new RobotSceneView(renderer, settings, (m) => this.#status(m));
     this.view.world = world;
@@ -93,8 +94,7 @@ export class RobotSession {
       metadataOrigin: mapOriginFromMetadata(data.recording.metadata.get(MAP_ORIGIN_METADATA)),
     });
     if ('reason' in world) status(`${data.recording.description}: robot content cannot be placed: ${world.reason}`);
-    const session = new RobotSession(renderer, data, 'reason' in world ? undefined : world, opts.settings ?? defaultSceneSettings());
-    session.onStatus = status;
+    const session = new RobotSession(renderer, data, 'reason' in world ? undefined : world, opts.settings ?? defaultSceneSettings(), status);
     opts.onProgress?.('');
     session.#refresh();
     if (opts.lookAtRobot ?? true) session.lookAtRobot();
@@ -183,9 +183,8 @@ export class RobotSession {
   #status(m: string): void {
     if (this.#reported.has(m) || this.#reported.size > 50) return;
     this.#reported.add(m);
-    this.onStatus?.(m);
+    this.onStatus(m);
   }
-  onStatus: ((m: string) => void) | undefined;
 
   #emit(): void { for (const fn of this.#listeners) fn(); }
 }

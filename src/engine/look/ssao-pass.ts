@@ -143,7 +143,7 @@ export class SsaoPass {
     }
     this.#data.set(camera.proj, 0);
     this.#data.set(invert(this.#inv, camera.proj) ?? camera.proj, 16);
-    this.#data.set([radius, radius * 0.02, target.width, target.height], 32);
+    this.#data[32] = radius; this.#data[33] = radius * 0.02; this.#data[34] = target.width; this.#data[35] = target.height;
     this.#device.queue.writeBuffer(this.#params, 0, this.#data);
     const pass = encoder.beginRenderPass({
       label: 'ssao',

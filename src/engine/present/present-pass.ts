@@ -107,6 +107,8 @@ export class PresentPass {
   readonly #layout: GPUBindGroupLayout;
   readonly #params: GPUBuffer;
   readonly #data = new ArrayBuffer(d.sizeOf(PresentParams));
+  readonly #f32 = new Float32Array(this.#data);
+  readonly #u32 = new Uint32Array(this.#data);
   #group: GPUBindGroup | undefined;
   #bound: PresentInputs | undefined;
 
@@ -131,10 +133,10 @@ export class PresentPass {
     });
   }
 
-  /** Writes the look and the projection's depth terms (call when either changed). */
+  /** Writes the look and the projection's depth terms (each frame: near/far move with the eye). */
   setSettings(look: Look, proj: ArrayLike<number>): void {
-    const f = new Float32Array(this.#data), u = new Uint32Array(this.#data);
-    f.set([proj[10], proj[11], proj[14], proj[15]], 0);
+    const f = this.#f32, u = this.#u32;
+    f[0] = proj[10]; f[1] = proj[11]; f[2] = proj[14]; f[3] = proj[15];
     f[4] = look.exposure;
     u[5] = tonemapIndex(look.tonemap);
     f[6] = look.saturation;

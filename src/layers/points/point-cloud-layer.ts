@@ -162,32 +162,37 @@ export class PointCloudLayer implements Layer {
     return (s.mode === 'rgb') === isRgb ? k : COLOR_KIND.solid;
   }
 
-  /** Fills the uniform block of one cloud for this frame. */
+  /** Fills the uniform block of one cloud for this frame (no allocation: runs per cloud per frame). */
   #writeParams(placed: PlacedCloud, frame: FrameInfo, range: readonly [number, number]): void {
-    const s = this.#style, cam = frame.camera, w = placed.words;
-    frame.clipFromLocal(placed.ecefFromCloud, this.#f32, 0);
-    this.#f32.set(this.#axisRow(placed), 16);
-    this.#f32.set(s.solid, 20);
-    this.#f32.set([range[0], range[1], s.pointSize, s.sizeUnit === 'm' ? 1 : 0], 24);
-    this.#f32.set([cam.width, cam.height, cam.proj[5] * cam.height * 0.5, s.shape === 'round' ? 1 : 0], 28);
-    this.#u32.set([w.strideWords, w.xWord, w.yWord, w.zWord, w.color?.word ?? 0, this.#kind(w), w.color?.byte ?? 0, w.count], 32);
+    const s = this.#style, cam = frame.camera, w = placed.words, f = this.#f32, u = this.#u32;
+    frame.clipFromLocal(placed.ecefFromCloud, f, 0);
+    this.#writeAxisRow(placed, 16);
+    f.set(s.solid, 20);
+    f[24] = range[0]; f[25] = range[1]; f[26] = s.pointSize; f[27] = s.sizeUnit === 'm' ? 1 : 0;
+    f[28] = cam.width; f[29] = cam.height; f[30] = cam.proj[5] * cam.height * 0.5; f[31] = s.shape === 'round' ? 1 : 0;
+    u[32] = w.strideWords; u[33] = w.xWord; u[34] = w.yWord; u[35] = w.zWord;
+    u[36] = w.color?.word ?? 0; u[37] = this.#kind(w); u[38] = w.color?.byte ?? 0; u[39] = w.count;
     const dp = w.depth;
-    this.#f32.set(dp ? [dp.fx, dp.fy, dp.cx, dp.cy] : [0, 0, 0, 0], 40);
-    this.#u32.set(dp ? [dp.width, dp.height, dp.stride] : [0, 0, 0], 44);
-    this.#f32[47] = 1; // depth scale: the words already hold metres
+    f[40] = dp?.fx ?? 0; f[41] = dp?.fy ?? 0; f[42] = dp?.cx ?? 0; f[43] = dp?.cy ?? 0;
+    u[44] = dp?.width ?? 0; u[45] = dp?.height ?? 0; u[46] = dp?.stride ?? 0;
+    f[47] = 1; // depth scale: the words already hold metres
   }
 
-  /** Row `axis` of fixed_from_cloud: the value stays put in the fixed frame as the robot moves. */
-  #axisRow(placed: PlacedCloud): number[] {
+  /**
+   * Row `axis` of fixed_from_cloud into the params at `at`: the value stays put in the fixed
+   * frame as the robot moves.
+   */
+  #writeAxisRow(placed: PlacedCloud, at: number): void {
     const axis = this.#style.axis === 'x' ? 0 : this.#style.axis === 'y' ? 1 : 2;
-    const fx = placed.fixedFromCloud;
-    if (fx) return [fx[axis], fx[4 + axis], fx[8 + axis], fx[12 + axis]];
-    return [axis === 0 ? 1 : 0, axis === 1 ? 1 : 0, axis === 2 ? 1 : 0, 0];
+    const fx = placed.fixedFromCloud, f = this.#f32;
+    for (let c = 0; c < 4; c++) f[at + c] = fx ? fx[c * 4 + axis] : c === axis ? 1 : 0;
   }
 
   #boundsKey(placed: PlacedCloud): string {
     const s = this.#style;
-    return `${s.mode}:${s.field ?? ''}:${s.mode === 'axis' ? this.#axisRow(placed).join(',') : ''}`;
+    if (s.mode !== 'axis') return `${s.mode}:${s.field ?? ''}`;
+    this.#writeAxisRow(placed, 16);
+    return `axis:${this.#f32.subarray(16, 20).join(',')}`;
   }
 
   /** Dispatches the bounds reduction for clouds whose automatic range is not known yet. */

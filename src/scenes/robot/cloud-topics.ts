@@ -4,13 +4,13 @@ import type { CameraCalibration, CompressedImage, LaserScan, PointCloud, RawImag
 import { isDepthImage } from '../../layers/depth/depth-image';
 import type { Player } from '../../core/player/player';
 import { normalizeSchemaName } from '../../sources/decode/schema-name';
-import type { RecordingTopic } from '../../sources/mcap/recording-player';
+import { CLOUD_SCHEMAS, IMAGE_SCHEMAS, type RecordingTopic } from '../../sources/mcap/recording-player';
 
-const CLOUD_SCHEMAS = new Set(['sensor_msgs/PointCloud2', 'foxglove.PointCloud', 'sensor_msgs/LaserScan', 'foxglove.LaserScan']);
-
-export function cloudTopicsOf(topics: readonly RecordingTopic[]): string[] {
-  return topics.filter((t) => t.mode !== 'skipped' && CLOUD_SCHEMAS.has(normalizeSchemaName(t.schemaName))).map((t) => t.topic);
+function topicsWithSchema(topics: readonly RecordingTopic[], schemas: ReadonlySet<string>): string[] {
+  return topics.filter((t) => t.mode !== 'skipped' && schemas.has(normalizeSchemaName(t.schemaName))).map((t) => t.topic);
 }
+
+export const cloudTopicsOf = (topics: readonly RecordingTopic[]) => topicsWithSchema(topics, CLOUD_SCHEMAS);
 
 /** The latest cloud, or with decay every cloud of the last N seconds, oldest first. */
 export function cloudsAtPlayhead(player: Player, topic: string): (PointCloud | LaserScan)[] {
@@ -18,17 +18,12 @@ export function cloudsAtPlayhead(player: Player, topic: string): (PointCloud | L
   return msgs.filter((m): m is PointCloud | LaserScan => m?.kind === 'point-cloud' || m?.kind === 'laser-scan');
 }
 
-const IMAGE_SCHEMAS = new Set(['sensor_msgs/Image', 'foxglove.RawImage', 'sensor_msgs/CompressedImage', 'foxglove.CompressedImage']);
 const CALIBRATION_SCHEMAS = new Set(['sensor_msgs/CameraInfo', 'foxglove.CameraCalibration']);
 
 /** Image topics that may carry depth (each message is checked by its encoding). */
-export function imageTopicsOf(topics: readonly RecordingTopic[]): string[] {
-  return topics.filter((t) => t.mode !== 'skipped' && IMAGE_SCHEMAS.has(normalizeSchemaName(t.schemaName))).map((t) => t.topic);
-}
+export const imageTopicsOf = (topics: readonly RecordingTopic[]) => topicsWithSchema(topics, IMAGE_SCHEMAS);
 
-export function calibrationTopicsOf(topics: readonly RecordingTopic[]): string[] {
-  return topics.filter((t) => t.mode !== 'skipped' && CALIBRATION_SCHEMAS.has(normalizeSchemaName(t.schemaName))).map((t) => t.topic);
-}
+export const calibrationTopicsOf = (topics: readonly RecordingTopic[]) => topicsWithSchema(topics, CALIBRATION_SCHEMAS);
 
 /** The depth image at the playhead, if the topic's current message is one. */
 export function depthAtPlayhead(player: Player, topic: string): RawImage | CompressedImage | undefined {

@@ -11,7 +11,7 @@ import { LineLayer } from '../../layers/grid/line-layer';
 import { tfFrameLines } from '../../layers/tf/tf-frame-lines';
 import type { RobotSceneSettings } from './scene-settings';
 import type { LaserScan, PointCloud } from '../../core/messages/index';
-import { multiply } from '../../core/mat4';
+import { multiply, transformPoint } from '../../core/mat4';
 import { transformToMat4 } from '../../core/tf/transform';
 import { cloudWords, type CloudWords } from '../../layers/points/cloud-words';
 import { chooseDefaultColor, type PointColorSettings } from '../../layers/points/color-modes';
@@ -34,7 +34,7 @@ export class RobotSceneView {
   readonly #clouds = new Map<string, { layer: PointCloudLayer; last?: { tf: TfBuffer; msgs: readonly (PointCloud | LaserScan)[] } }>();
   /** Decoded words per message and colour field: re-visited messages reuse their GPU buffer. */
   readonly #words = new WeakMap<object, { field: string | undefined; words: CloudWords }>();
-  readonly #m = [new Float64Array(16), new Float64Array(16), new Float64Array(16)];
+  readonly #fixedFromFrame = new Float64Array(16);
 
   constructor(readonly renderer: Renderer, readonly settings: RobotSceneSettings, private readonly onStatus: (m: string) => void = () => undefined) {
     renderer.addLayer(this.grid);
@@ -115,11 +115,9 @@ export class RobotSceneView {
         }
         this.#words.set(m, cw);
       }
-      const [fixedFromFrame, fixedFromCloud, ecefFromCloud] = [this.#m[0], new Float64Array(16), new Float64Array(16)];
-      transformToMat4(fixedFromFrame, this.#tr);
-      multiply(fixedFromCloud, fixedFromFrame, cw.words.frameFromPoints);
-      multiply(ecefFromCloud, w.anchor.ecefFromMap, fixedFromCloud);
-      placed.push({ words: cw.words, ecefFromCloud, fixedFromCloud });
+      // The layer keeps these per cloud, so each placement gets its own matrices.
+      const fixedFromCloud = multiply(new Float64Array(16), transformToMat4(this.#fixedFromFrame, this.#tr), cw.words.frameFromPoints);
+      placed.push({ words: cw.words, ecefFromCloud: multiply(new Float64Array(16), w.anchor.ecefFromMap, fixedFromCloud), fixedFromCloud });
     }
     layer.setClouds(placed);
   }
@@ -153,8 +151,7 @@ export class RobotSceneView {
   frameEcef(tf: TfBuffer, frame: string, t: TfLookupTime): [number, number, number] | undefined {
     const w = this.#world;
     if (!w || tf.lookupInto(this.#tr, w.fixedFrame, frame, t) !== 'ok') return undefined;
-    const m = w.anchor.ecefFromMap, p = this.#tr.translation;
-    return [0, 1, 2].map((r) => m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]) as [number, number, number];
+    return transformPoint([0, 0, 0], w.anchor.ecefFromMap, this.#tr.translation) as [number, number, number];
   }
 
   dispose(): void {

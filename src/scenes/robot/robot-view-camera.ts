@@ -5,6 +5,7 @@ import type { GlobeView } from '../../core/camera';
 import type { WorldAnchorResult } from '../../core/player/world-anchor';
 import type { TfBuffer } from '../../core/tf/buffer';
 import { createTransform } from '../../core/tf/transform';
+import { transformPoint } from '../../core/mat4';
 import { ecefToGeodetic } from '../../core/wgs84';
 
 /** base_link (or base_footprint), else the first child of the fixed frame. */
@@ -19,8 +20,8 @@ export function viewBehindFrame(
 ): GlobeView | undefined {
   const tr = createTransform();
   if (tf.lookupInto(tr, world.fixedFrame, frame, t) !== 'ok') return undefined;
-  const m = world.anchor.ecefFromMap, p = tr.translation, q = tr.rotation;
-  const e = [0, 1, 2].map((r) => m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
+  const q = tr.rotation;
+  const e = transformPoint([0, 0, 0], world.anchor.ecefFromMap, tr.translation);
   const g = ecefToGeodetic(e[0], e[1], e[2]);
   const yawDeg = (Math.atan2(2 * (q[3] * q[2] + q[0] * q[1]), 1 - 2 * (q[1] * q[1] + q[2] * q[2])) * 180) / Math.PI;
   return { lat: g.lat, lng: g.lon, altitude: g.height, range: opts.range ?? 40, heading: world.anchor.origin.headingDeg - yawDeg, tilt: opts.tilt ?? 42 };

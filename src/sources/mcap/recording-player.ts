@@ -8,11 +8,12 @@ import { recordingMessageSource } from './message-source.js';
 import { openMcap, type McapInput, type OpenMcapOptions } from './open.js';
 import type { McapRecording } from './types.js';
 
+/** Normalised schema names of clouds and scans (drawn as points). */
+export const CLOUD_SCHEMAS: ReadonlySet<string> = new Set(['sensor_msgs/PointCloud2', 'foxglove.PointCloud', 'sensor_msgs/LaserScan', 'foxglove.LaserScan']);
+/** Normalised schema names of images (depth among them). */
+export const IMAGE_SCHEMAS: ReadonlySet<string> = new Set(['sensor_msgs/Image', 'foxglove.RawImage', 'sensor_msgs/CompressedImage', 'foxglove.CompressedImage']);
 /** Large, high-rate messages: decoded around the playhead only, never all at open. */
-const STREAMED_SCHEMAS = new Set([
-  'sensor_msgs/PointCloud2', 'foxglove.PointCloud', 'sensor_msgs/LaserScan', 'foxglove.LaserScan',
-  'sensor_msgs/Image', 'foxglove.RawImage', 'sensor_msgs/CompressedImage', 'foxglove.CompressedImage',
-]);
+const STREAMED_SCHEMAS = new Set([...CLOUD_SCHEMAS, ...IMAGE_SCHEMAS]);
 
 export function topicModeForSchema(schemaName: string): TopicMode {
   return STREAMED_SCHEMAS.has(normalizeSchemaName(schemaName)) ? 'stream' : 'preload';
